@@ -1,0 +1,178 @@
+//! Suspended beam by the linearised deflection theory in Galerkin sine modes (eqs 3-7, 35-39).
+//!
+//! With u(x, t) = sum q_n(t) sin(n pi x / L) (eq. 35) and the projection (2/L) int . sin dx,
+//! the n-th generalised equation (eq. 36) reads, per unit length and u positive upward,
+//!
+//! m q_n'' + c q_n' + s_n(t) q_n + C b_n sum_k b_k q_k = p_n(t) + (2 kappa / pi) b_n (d_xL - d_x0),
+//!
+//! with s_n = (n pi/L)^2 [(n pi/L)^2 EI + T + Delta T_s(t)], b_n = (1 - cos n pi) / n and the
+//! cable coupling C = 2 alpha L / pi^2 (eq. 37, Pi_n = C b_n b.q). The coupling is rank one and
+//! touches only the odd (symmetric) modes. The support-motion forcing (the kappa term) enters
+//! with a plus sign: a tower separation tensions the cable and lifts the deck (INTERPRETATION.md).
+
+use crate::cable::ParabolicCable;
+use crate::parameters::BridgeParameters;
+use nalgebra::{DMatrix, SymmetricEigen};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Symmetry of a mode shape about mid-span.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ModeType {
+    /// Symmetric about mid-span (odd sine terms only).
+    Symmetric,
+    /// Antisymmetric about mid-span (even sine terms only).
+    Antisymmetric,
+}
+
+/// One natural mode of the coupled modal system.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NaturalMode {
+    /// Natural frequency (Hz).
+    pub frequency: f64,
+    /// Symmetry of the mode shape.
+    pub mode_type: ModeType,
+}
+
+/// Modal description of the suspended (or plain) beam.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SuspendedBeam {
+    /// Span L (m).
+    pub span: f64,
+    /// Mass per length m (kg/m).
+    pub mass_per_length: f64,
+    /// Damping per length c (N s/m^2).
+    pub damping: f64,
+    /// Flexural rigidity EI (N m^2).
+    pub bending_stiffness: f64,
+    /// The cable, or None for a plain simply supported beam.
+    pub cable: Option<ParabolicCable>,
+    /// Wavenumbers n pi / L (1/m).
+    pub wavenumbers: Vec<f64>,
+    /// b_n = (1 - cos n pi) / n: 2/n for odd n, 0 for even n.
+    pub cable_vector: Vec<f64>,
+}
+
+impl SuspendedBeam {
+    /// Builds the modal model with `bridge.modes` sine modes.
+    pub fn new(bridge: &BridgeParameters) -> Self {
+        let wavenumbers = (1..=bridge.modes).map(|n| n as f64 * PI / bridge.span).collect();
+        let cable_vector =
+            (1..=bridge.modes).map(|n| if n % 2 == 1 { 2.0 / n as f64 } else { 0.0 }).collect();
+        SuspendedBeam {
+            span: bridge.span,
+            mass_per_length: bridge.mass_per_length,
+            damping: bridge.damping,
+            bending_stiffness: bridge.bending_stiffness,
+            cable: bridge.cable.then(|| ParabolicCable::new(bridge)),
+            wavenumbers,
+            cable_vector,
+        }
+    }
+
+    /// Number of modes N.
+    pub fn modes(&self) -> usize {
+        self.wavenumbers.len()
+    }
+
+    /// Dead-load cable tension T (N), zero without cable.
+    pub fn dead_tension(&self) -> f64 {
+        self.cable.as_ref().map_or(0.0, |c| c.tension)
+    }
+
+    /// Rank-one cable coupling constant C = 2 alpha L / pi^2 (N/m^2), eq. 37.
+    pub fn cable_coupling(&self) -> f64 {
+        self.cable.as_ref().map_or(0.0, |c| 2.0 * c.alpha * self.span / (PI * PI))
+    }
+
+    /// Tension increment Delta T_s due to a tower separation (N), eq. 7.
+    pub fn support_tension(&self, separation: f64) -> f64 {
+        self.cable.as_ref().map_or(0.0, |c| c.support_tension(separation))
+    }
+
+    /// Factor of b_n in the support forcing, 2 kappa / pi (N/m^3), eq. 36.
+    pub fn support_forcing(&self) -> f64 {
+        self.cable.as_ref().map_or(0.0, |c| 2.0 * c.kappa / PI)
+    }
+
+    /// Diagonal modal stiffness s_n for a support tension increment `delta_tension` (N/m^2).
+    pub fn modal_stiffness(&self, n: usize, delta_tension: f64) -> f64 {
+        let k2 = self.wavenumbers[n] * self.wavenumbers[n];
+        k2 * (k2 * self.bending_stiffness + self.dead_tension() + delta_tension)
+    }
+
+    /// Area under the deflection, int_0^L u dx = (L/pi) sum b_n q_n (m^2).
+    pub fn deflection_area(&self, q: &[f64]) -> f64 {
+        self.span / PI * dot(&self.cable_vector, q)
+    }
+
+    /// Cable tension increment Delta T of eq. 5 (N), zero without cable.
+    pub fn tension_increment(&self, separation: f64, q: &[f64]) -> f64 {
+        self.cable.as_ref().map_or(0.0, |c| c.tension_increment(separation, self.deflection_area(q)))
+    }
+
+    /// Full modal stiffness matrix (diagonal plus rank-one cable term), N/m^2.
+    pub fn stiffness_matrix(&self) -> DMatrix<f64> {
+        let n = self.modes();
+        let coupling = self.cable_coupling();
+        DMatrix::from_fn(n, n, |i, j| {
+            let diagonal = if i == j { self.modal_stiffness(i, 0.0) } else { 0.0 };
+            diagonal + coupling * self.cable_vector[i] * self.cable_vector[j]
+        })
+    }
+
+    /// Natural modes of the undamped coupled system, ascending in frequency.
+    pub fn natural_modes(&self) -> Vec<NaturalMode> {
+        let eigen = SymmetricEigen::new(self.stiffness_matrix() / self.mass_per_length);
+        let mut modes: Vec<NaturalMode> = (0..self.modes())
+            .map(|i| {
+                let shape = eigen.eigenvectors.column(i);
+                // Odd sine terms (index 0, 2, ...) are symmetric about mid-span.
+                let symmetric: f64 = shape.iter().step_by(2).map(|a| a * a).sum();
+                let mode_type = if symmetric > 0.5 { ModeType::Symmetric } else { ModeType::Antisymmetric };
+                NaturalMode { frequency: eigen.eigenvalues[i].max(0.0).sqrt() / (2.0 * PI), mode_type }
+            })
+            .collect();
+        modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+        modes
+    }
+
+    /// Fills `sines[n] = sin((n+1) pi x / L)` and `slopes[n]` = its x-derivative.
+    pub fn mode_shapes(&self, x: f64, sines: &mut [f64], slopes: &mut [f64]) {
+        mode_shapes(x / self.span * PI, &self.wavenumbers, sines, slopes);
+    }
+
+    /// Deflection sum q_n sin(n pi x / L) at x.
+    pub fn evaluate(&self, q: &[f64], x: f64) -> f64 {
+        let theta = x / self.span * PI;
+        let (mut previous, mut current) = (0.0, theta.sin());
+        let twice_cos = 2.0 * theta.cos();
+        let mut sum = 0.0;
+        for &qn in q {
+            sum += qn * current;
+            (previous, current) = (current, twice_cos * current - previous);
+        }
+        sum
+    }
+}
+
+/// sin(n theta) and (n pi / L) cos(n theta) for n = 1..N by the Chebyshev recurrence.
+///
+/// One sine and one cosine per call instead of 2N: this is the inner loop of every step.
+pub(crate) fn mode_shapes(theta: f64, wavenumbers: &[f64], sines: &mut [f64], slopes: &mut [f64]) {
+    let (s1, c1) = theta.sin_cos();
+    let (mut s_prev, mut s) = (0.0, s1);
+    let (mut c_prev, mut c) = (1.0, c1);
+    let twice_cos = 2.0 * c1;
+    for ((sine, slope), k) in sines.iter_mut().zip(slopes.iter_mut()).zip(wavenumbers) {
+        *sine = s;
+        *slope = k * c;
+        (s_prev, s) = (s, twice_cos * s - s_prev);
+        (c_prev, c) = (c, twice_cos * c - c_prev);
+    }
+}
+
+/// Dot product of two equal-length slices.
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}

@@ -1,0 +1,36 @@
+//! # maglev_bridge
+//!
+//! The coupled model of Yau's "Interaction response of maglev masses moving on a suspended
+//! beam shaken by horizontal ground motion" as a plain, safe Rust library: a suspended beam
+//! by the linearised deflection theory in Galerkin sine modes, a train of EDS maglev masses
+//! with on-board hybrid LQR+PID control and a constraint rule base, guide-rail irregularity,
+//! and horizontal ground motion at the two towers with wave passage, advanced by Newmark's
+//! method with the incremental-iterative procedure.
+//!
+//! Where the paper is ambiguous the library follows `INTERPRETATION.md` (shared with the
+//! project); each module's documentation says which decision it implements.
+//!
+//! ```
+//! use maglev_bridge::{Parameters, Simulation, LinearInput};
+//! let mut sim = Simulation::new(Parameters::mg1()).unwrap();
+//! let still = LinearInput::default();
+//! sim.advance(0.1, still, still).unwrap();
+//! assert!((sim.time() - 0.1).abs() < 1e-12);
+//! ```
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod beam;
+pub mod cable;
+pub mod controller;
+pub mod ground_motion;
+pub mod irregularity;
+pub mod parameters;
+pub mod simulation;
+pub mod vehicle;
+
+pub use beam::{ModeType, NaturalMode, SuspendedBeam};
+pub use controller::{lqr_gains, Rule};
+pub use ground_motion::LinearInput;
+pub use parameters::{LoadModel, ParameterError, Parameters};
+pub use simulation::{CrossingMaxima, MassOutput, Simulation, Snapshot, SolverError, StepReport, STATIONS};

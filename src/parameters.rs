@@ -1,0 +1,432 @@
+//! Model parameters: the paper's Tables 1-3 in SI units, presets and validation.
+//!
+//! The paper mixes kN, t and SI; every value here is SI, converted once as
+//! `INTERPRETATION.md` ("Units") decides. Names in error messages are the FMU's
+//! variable names, so a message reads the same from Rust and from an importer.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Standard gravity used throughout (INTERPRETATION.md, "Units").
+pub const GRAVITY: f64 = 9.81;
+
+/// The suspended beam and its cable (Table 1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BridgeParameters {
+    /// Span L between the towers (m).
+    pub span: f64,
+    /// Flexural rigidity EI of the stiffening girder (N m^2).
+    pub bending_stiffness: f64,
+    /// Mass m of beam and cable per unit length (kg/m); its weight is the cable's dead load w.
+    pub mass_per_length: f64,
+    /// Viscous damping c per unit length (N s/m^2).
+    pub damping: f64,
+    /// Axial stiffness Ec Ac of the cable (N).
+    pub cable_axial_stiffness: f64,
+    /// Cable sag y0 at mid-span (m).
+    pub cable_sag: f64,
+    /// Whether the cable is present; false leaves a plain simply supported beam.
+    pub cable: bool,
+    /// Number N of Galerkin sine modes (eq. 35).
+    pub modes: usize,
+}
+
+/// How each moving mass is represented.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum LoadModel {
+    /// The paper's controlled maglev mass (eqs 8-34).
+    Maglev,
+    /// A constant moving force p0 = M g: the classical verification load (Fryba).
+    MovingForce,
+}
+
+/// The train of lumped maglev masses (Table 2, section 6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrainParameters {
+    /// Number of cars.
+    pub cars: usize,
+    /// Lumped masses per car: 2 (the paper) or 1 (a single moving load per car).
+    pub masses_per_car: usize,
+    /// Spacing d1 of the two masses of one car (m).
+    pub intra_car_spacing: f64,
+    /// Gap d2 between the rear mass of a car and the front mass of the next (m).
+    pub inter_car_spacing: f64,
+    /// Constant running speed v (m/s).
+    pub speed: f64,
+    /// Time t_g at which the first mass enters the bridge at x = 0 (s).
+    pub entry_time: f64,
+    /// Representation of each mass.
+    pub load_model: LoadModel,
+}
+
+/// One lumped maglev mass and its magnet circuit (Table 2, eqs 9-10, 21).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct VehicleParameters {
+    /// Lumped mass M = Mv + mw (kg).
+    pub mass: f64,
+    /// Nominal levitation gap h0 (m).
+    pub nominal_gap: f64,
+    /// Nominal control current i0 (A).
+    pub nominal_current: f64,
+    /// Circuit resistance R0 (ohm).
+    pub resistance: f64,
+    /// Factor in Gamma0 = 2 p0 (h0/i0)^2 x factor (INTERPRETATION.md: 1e-3, p0 taken in kN).
+    pub inductance_factor: f64,
+}
+
+/// The hybrid LQR + PID controller and its constraint rule base (eqs 11-34, Table 3).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControlParameters {
+    /// LQR state weight k_b (N/m), eq. 17.
+    pub lqr_state_weight: f64,
+    /// LQR control weight R (m/N), eq. 14.
+    pub lqr_control_weight: f64,
+    /// PID proportional gain Kp (V m/A).
+    pub kp: f64,
+    /// PID integral gain Ki (V m/(A s)).
+    pub ki: f64,
+    /// PID derivative gain Kd (V s m/A).
+    pub kd: f64,
+    /// Whether the constraint rule base (eqs 26-34) is active.
+    pub constraints: bool,
+    /// Acceleration limit a_max of rules 3 and 4 (m/s^2).
+    pub max_acceleration: f64,
+    /// Half-width dh of the gap band [h0 - dh, h0 + dh] (m).
+    pub gap_band: f64,
+    /// Largest relative deceleration of the gap used to stop it at the band edge (m/s^2).
+    pub gap_braking_acceleration: f64,
+}
+
+/// Guide-rail irregularity (section 6, FRA class 6 PSD).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrackParameters {
+    /// Whether the irregularity r(x) is applied.
+    pub irregularity: bool,
+    /// Seed of the random phases.
+    pub seed: u64,
+    /// Roughness coefficient A_v of the PSD (m^2 rad/m).
+    pub roughness: f64,
+    /// Low corner spatial frequency omega_r (rad/m).
+    pub low_corner: f64,
+    /// High corner spatial frequency omega_c (rad/m).
+    pub high_corner: f64,
+    /// Shortest wavelength generated (m).
+    pub min_wavelength: f64,
+    /// Longest wavelength generated (m).
+    pub max_wavelength: f64,
+}
+
+/// Horizontal ground motion of the towers (section 6.4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GroundParameters {
+    /// Apparent wave speed c along the span (m/s).
+    pub wave_speed: f64,
+    /// Whether the right tower moves as the left one delayed by L / c.
+    pub right_from_lag: bool,
+}
+
+/// Newmark time stepping with the incremental-iterative procedure (section 5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SolverParameters {
+    /// Internal time step (s).
+    pub time_step: f64,
+    /// Tolerance on the RMS unbalanced force beta_tot of eq. 40 (N).
+    pub tolerance: f64,
+    /// Iteration cap per internal step.
+    pub max_iterations: usize,
+    /// Newmark gamma (1/2: average acceleration).
+    pub newmark_gamma: f64,
+    /// Newmark beta (1/4: average acceleration).
+    pub newmark_beta: f64,
+}
+
+/// Every parameter of the coupled model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    /// Suspended beam and cable.
+    pub bridge: BridgeParameters,
+    /// Train geometry and speed.
+    pub train: TrainParameters,
+    /// One maglev mass.
+    pub vehicle: VehicleParameters,
+    /// Hybrid controller.
+    pub control: ControlParameters,
+    /// Guide-rail irregularity.
+    pub track: TrackParameters,
+    /// Ground motion.
+    pub ground: GroundParameters,
+    /// Time integration.
+    pub solver: SolverParameters,
+}
+
+/// A parameter outside its allowed range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterError {
+    /// FMU variable name of the parameter.
+    pub name: &'static str,
+    /// The value given.
+    pub value: f64,
+    /// The allowed range, in words.
+    pub allowed: &'static str,
+}
+
+impl fmt::Display for ParameterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {} is outside the allowed range {}", self.name, self.value, self.allowed)
+    }
+}
+
+impl std::error::Error for ParameterError {}
+
+/// Largest number of Galerkin modes accepted.
+pub const MAX_MODES: usize = 1024;
+/// Largest number of moving masses accepted.
+pub const MAX_MASSES: usize = 4096;
+
+impl Default for Parameters {
+    /// The paper's MG-1 case (h0 = 0.15 m) at its first resonant speed, smooth rail.
+    fn default() -> Self {
+        Self::mg1()
+    }
+}
+
+impl Parameters {
+    /// MG-1: Tables 1-3 with h0 = 0.15 m, at 218 km/h.
+    pub fn mg1() -> Self {
+        Parameters {
+            bridge: BridgeParameters {
+                span: 80.0,
+                bending_stiffness: 2.96e10,
+                mass_per_length: 5000.0,
+                damping: 1880.0,
+                cable_axial_stiffness: 1.6e10,
+                cable_sag: 8.8,
+                cable: true,
+                modes: 16,
+            },
+            train: TrainParameters {
+                cars: 4,
+                masses_per_car: 2,
+                intra_car_spacing: 20.0,
+                inter_car_spacing: 5.0,
+                speed: 218.0 / 3.6,
+                entry_time: 0.0,
+                load_model: LoadModel::Maglev,
+            },
+            vehicle: VehicleParameters {
+                mass: 20000.0,
+                nominal_gap: 0.15,
+                nominal_current: 25.0,
+                resistance: 1.0,
+                inductance_factor: 1e-3,
+            },
+            control: ControlParameters {
+                lqr_state_weight: 1e5,
+                lqr_control_weight: 1e-5,
+                kp: 0.72,
+                ki: 4.65,
+                kd: 0.047,
+                constraints: false,
+                max_acceleration: 0.5,
+                gap_band: 0.02,
+                gap_braking_acceleration: 2.5,
+            },
+            track: TrackParameters {
+                irregularity: false,
+                seed: 1,
+                roughness: 1.5e-7,
+                low_corner: 2.06e-6,
+                high_corner: 0.825,
+                min_wavelength: 1.0,
+                max_wavelength: 100.0,
+            },
+            ground: GroundParameters { wave_speed: 1000.0, right_from_lag: true },
+            solver: SolverParameters {
+                time_step: 0.005,
+                tolerance: 1e-3,
+                max_iterations: 50,
+                newmark_gamma: 0.5,
+                newmark_beta: 0.25,
+            },
+        }
+    }
+
+    /// MG-2: as MG-1 with h0 = 0.10 m.
+    pub fn mg2() -> Self {
+        let mut p = Self::mg1();
+        p.vehicle.nominal_gap = 0.10;
+        p
+    }
+
+    /// The TR06 verification case of section 6.1 (EI read as 2.456e10 N m^2, INTERPRETATION.md).
+    ///
+    /// The paper gives no damping, cable, LQR weights or gap band for it: the girder is a
+    /// plain undamped simply supported beam, the LQR weights are those of section 6.2 and the
+    /// gap band is h0 / 4.
+    pub fn tr06() -> Self {
+        let mut p = Self::mg1();
+        p.bridge.span = 24.854;
+        p.bridge.bending_stiffness = 2.456e10;
+        p.bridge.mass_per_length = 3760.0;
+        p.bridge.damping = 0.0;
+        p.bridge.cable = false;
+        p.train.intra_car_spacing = 3.0;
+        p.train.inter_car_spacing = 3.0;
+        p.train.speed = 400.0 / 3.6;
+        p.vehicle.mass = 7600.0;
+        p.vehicle.nominal_gap = 0.008;
+        p.vehicle.nominal_current = 37.0;
+        p.vehicle.resistance = 1.1;
+        p.control.kp = 0.015;
+        p.control.ki = 20.0;
+        p.control.kd = 0.027;
+        // Not given for TR06; the MG band of 0.02 m would exceed h0 = 8 mm.
+        p.control.gap_band = 0.002;
+        p
+    }
+
+    /// Number of moving masses K.
+    pub fn mass_count(&self) -> usize {
+        self.train.cars * self.train.masses_per_car
+    }
+
+    /// Static weight p0 = M g of one mass (N), eq. 10.
+    pub fn static_weight(&self) -> f64 {
+        self.vehicle.mass * GRAVITY
+    }
+
+    /// Distance of mass k behind the first one (m): offsets 0, d1, d1+d2, 2 d1 + d2, ...
+    pub fn mass_offset(&self, k: usize) -> f64 {
+        let car = (k / self.train.masses_per_car) as f64;
+        let within = (k % self.train.masses_per_car) as f64;
+        let pitch = if self.train.masses_per_car == 2 {
+            self.train.intra_car_spacing + self.train.inter_car_spacing
+        } else {
+            self.train.inter_car_spacing
+        };
+        car * pitch + within * self.train.intra_car_spacing
+    }
+
+    /// Checks every value and returns the first one out of range.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        let b = &self.bridge;
+        positive("bridge.span", b.span)?;
+        positive("bridge.bendingStiffness", b.bending_stiffness)?;
+        positive("bridge.massPerLength", b.mass_per_length)?;
+        non_negative("bridge.damping", b.damping)?;
+        positive("bridge.cableAxialStiffness", b.cable_axial_stiffness)?;
+        positive("bridge.cableSag", b.cable_sag)?;
+        if b.cable_sag >= b.span {
+            return Err(ParameterError {
+                name: "bridge.cableSag",
+                value: b.cable_sag,
+                allowed: "(0, bridge.span)",
+            });
+        }
+        count("bridge.modes", b.modes, 1, MAX_MODES, "[1, 1024]")?;
+        let t = &self.train;
+        count("train.cars", t.cars, 1, MAX_MASSES / 2, "[1, 2048]")?;
+        count("train.massesPerCar", t.masses_per_car, 1, 2, "{1, 2}")?;
+        positive("train.intraCarSpacing", t.intra_car_spacing)?;
+        positive("train.interCarSpacing", t.inter_car_spacing)?;
+        positive("train.speed", t.speed)?;
+        finite("train.entryTime", t.entry_time)?;
+        let v = &self.vehicle;
+        positive("vehicle.mass", v.mass)?;
+        positive("vehicle.nominalGap", v.nominal_gap)?;
+        positive("vehicle.nominalCurrent", v.nominal_current)?;
+        positive("vehicle.resistance", v.resistance)?;
+        positive("vehicle.inductanceFactor", v.inductance_factor)?;
+        let c = &self.control;
+        positive("control.lqrStateWeight", c.lqr_state_weight)?;
+        positive("control.lqrControlWeight", c.lqr_control_weight)?;
+        non_negative("control.Kp", c.kp)?;
+        non_negative("control.Ki", c.ki)?;
+        non_negative("control.Kd", c.kd)?;
+        positive("control.maxAcceleration", c.max_acceleration)?;
+        positive("control.gapBand", c.gap_band)?;
+        if c.gap_band >= v.nominal_gap {
+            return Err(ParameterError {
+                name: "control.gapBand",
+                value: c.gap_band,
+                allowed: "(0, vehicle.nominalGap)",
+            });
+        }
+        positive("control.gapBrakingAcceleration", c.gap_braking_acceleration)?;
+        let r = &self.track;
+        positive("track.roughness", r.roughness)?;
+        positive("track.lowCorner", r.low_corner)?;
+        positive("track.highCorner", r.high_corner)?;
+        positive("track.minWavelength", r.min_wavelength)?;
+        positive("track.maxWavelength", r.max_wavelength)?;
+        if r.max_wavelength <= r.min_wavelength || r.max_wavelength > 1.0e4 {
+            return Err(ParameterError {
+                name: "track.maxWavelength",
+                value: r.max_wavelength,
+                allowed: "(track.minWavelength, 10000]",
+            });
+        }
+        positive("ground.waveSpeed", self.ground.wave_speed)?;
+        let s = &self.solver;
+        positive("solver.timeStep", s.time_step)?;
+        if s.time_step > 1.0 {
+            return Err(ParameterError { name: "solver.timeStep", value: s.time_step, allowed: "(0, 1]" });
+        }
+        positive("solver.tolerance", s.tolerance)?;
+        count("solver.maxIterations", s.max_iterations, 1, 10_000, "[1, 10000]")?;
+        if !(s.newmark_gamma >= 0.5 && s.newmark_gamma <= 1.0) {
+            return Err(ParameterError {
+                name: "solver.newmarkGamma",
+                value: s.newmark_gamma,
+                allowed: "[0.5, 1]",
+            });
+        }
+        // Unconditional stability of Newmark needs 2 beta >= gamma >= 1/2.
+        if !(2.0 * s.newmark_beta >= s.newmark_gamma && s.newmark_beta <= 1.0) {
+            return Err(ParameterError {
+                name: "solver.newmarkBeta",
+                value: s.newmark_beta,
+                allowed: "[newmarkGamma / 2, 1]",
+            });
+        }
+        Ok(())
+    }
+}
+
+fn finite(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ParameterError { name, value, allowed: "(-inf, inf), finite" })
+    }
+}
+
+fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ParameterError { name, value, allowed: "(0, inf)" })
+    }
+}
+
+fn non_negative(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(ParameterError { name, value, allowed: "[0, inf)" })
+    }
+}
+
+fn count(
+    name: &'static str,
+    value: usize,
+    min: usize,
+    max: usize,
+    allowed: &'static str,
+) -> Result<(), ParameterError> {
+    if (min..=max).contains(&value) {
+        Ok(())
+    } else {
+        Err(ParameterError { name, value: value as f64, allowed })
+    }
+}

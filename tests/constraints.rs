@@ -1,0 +1,95 @@
+//! The constraint rule base (eqs 26-34) as INTERPRETATION.md asks: the gap stays in the band,
+//! the solver converges, the acceleration limit holds or its exceptions are counted, and the
+//! controller is stable after a constraint episode.
+mod common;
+
+use common::{burst, crossing, crossing_end, run_until, still};
+use maglev_bridge::{Parameters, Rule, Simulation};
+
+fn seismic(constraints: bool) -> Parameters {
+    let mut p = Parameters::mg1();
+    p.control.constraints = constraints;
+    p
+}
+
+#[test]
+fn without_constraints_the_burst_drives_the_gap_out_of_the_band() {
+    let p = seismic(false);
+    let sim = crossing(&p, &burst, 0.0).unwrap();
+    let m = &sim.state().maxima;
+    let (low, high) =
+        (p.vehicle.nominal_gap - p.control.gap_band, p.vehicle.nominal_gap + p.control.gap_band);
+    println!(
+        "unconstrained: gap in [{:.4}, {:.4}] m, band [{low}, {high}], a_v,max {:.3} m/s^2",
+        m.min_gap, m.max_gap, m.max_acceleration
+    );
+    assert!(m.min_gap < low || m.max_gap > high);
+    assert!(m.max_acceleration > p.control.max_acceleration);
+}
+
+#[test]
+fn with_constraints_the_gap_stays_in_the_band_and_the_run_is_stable() {
+    let p = seismic(true);
+    let (low, high) =
+        (p.vehicle.nominal_gap - p.control.gap_band, p.vehicle.nominal_gap + p.control.gap_band);
+    let mut sim = Simulation::new(p.clone()).unwrap();
+    let (mut min_gap, mut max_gap, mut max_jump, mut max_acceleration) = (f64::MAX, f64::MIN, 0.0f64, 0.0f64);
+    let mut max_track = 0.0f64;
+    let mut previous: Vec<f64> = vec![0.0; sim.mass_count()];
+    let mut rules = [0usize; 4];
+    let mut max_iterations = 0;
+    let end = crossing_end(&p) + 10.0;
+    // The right tower lags the left one by L / c inside the model (ground.right_from_lag).
+    run_until(&mut sim, end, p.solver.time_step, &burst, &still, |s| {
+        max_iterations = max_iterations.max(s.state().report.iterations);
+        max_track = max_track.max(s.station_accelerations().iter().fold(0.0, |a, b| a.max(b.abs())));
+        for (k, last) in previous.iter_mut().enumerate() {
+            let m = s.mass(k);
+            min_gap = min_gap.min(m.gap);
+            max_gap = max_gap.max(m.gap);
+            max_acceleration = max_acceleration.max(m.acceleration.abs());
+            max_jump = max_jump.max((m.acceleration - *last).abs());
+            *last = m.acceleration;
+            rules[m.rule as usize - 1] += 1;
+        }
+    })
+    .unwrap();
+    let exceedances: u64 = sim.state().exceedances.iter().sum();
+    println!(
+        "constrained: gap in [{min_gap:.6}, {max_gap:.6}] m; a_v,max {max_acceleration:.3} m/s^2 (beam up to {max_track:.3}); \
+         largest step change of y'' {max_jump:.3} m/s^2; rule counts {rules:?}; a_max exceeded in {exceedances} mass-steps; \
+         at most {max_iterations} iterations"
+    );
+    let slack = 1e-6;
+    assert!(min_gap >= low - slack && max_gap <= high + slack);
+    // Rules 2-4 all occurred: the test really exercises the rule base.
+    assert!(rules[1] + rules[3] > 0 && rules[2] > 0);
+    // Every step beyond a_max is a counted rule-4 exception.
+    assert!(exceedances > 0 && exceedances as usize <= rules[3]);
+    // No impulse: the mass never accelerates more than the guideway plus the braking allowance.
+    assert!(max_acceleration <= max_track + p.control.gap_braking_acceleration + p.control.max_acceleration);
+    // Stable afterwards: back to rule 1, no constraint force, motion decayed.
+    for k in 0..sim.mass_count() {
+        let m = sim.mass(k);
+        assert_eq!(m.rule, Rule::Free);
+        assert!(sim.state().masses[k].constraint_force == 0.0);
+        assert!(
+            m.acceleration.abs() < 1e-3 && (m.gap - p.vehicle.nominal_gap).abs() < 1e-3,
+            "mass {k}: {m:?}"
+        );
+    }
+}
+
+#[test]
+fn acceleration_rule_alone_caps_the_acceleration() {
+    let mut p = Parameters::mg1();
+    p.control.constraints = true;
+    p.control.max_acceleration = 0.1;
+    let free = crossing(&Parameters::mg1(), &still, 0.0).unwrap();
+    let capped = crossing(&p, &still, 0.0).unwrap();
+    let (a_free, a_capped) = (free.state().maxima.max_acceleration, capped.state().maxima.max_acceleration);
+    println!("smooth rail, 218 km/h: a_v,max {a_free:.4} free, {a_capped:.4} with a_max = 0.1 m/s^2");
+    assert!(a_free > 0.1);
+    assert!(a_capped <= 0.1 * (1.0 + 1e-9), "{a_capped}");
+    assert_eq!(capped.state().exceedances.iter().sum::<u64>(), 0);
+}

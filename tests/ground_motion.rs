@@ -1,0 +1,101 @@
+//! Horizontal ground motion at the towers (section 6.4, eqs 4-7, 36).
+mod common;
+
+use common::{burst, crossing, crossing_end, run_until, still};
+use maglev_bridge::{Parameters, Simulation};
+
+fn compare_runs(a: &Simulation, b: &Simulation) -> f64 {
+    let mut worst: f64 = 0.0;
+    for k in 0..a.mass_count() {
+        let (x, y) = (a.mass(k), b.mass(k));
+        worst = worst.max((x.acceleration - y.acceleration).abs()).max((x.gap - y.gap).abs());
+    }
+    for (x, y) in a.station_accelerations().iter().zip(b.station_accelerations()) {
+        worst = worst.max((x - y).abs());
+    }
+    worst
+}
+
+#[test]
+fn equal_tower_motion_has_no_effect() {
+    let mut p = Parameters::mg1();
+    p.ground.right_from_lag = false;
+    let end = crossing_end(&p);
+    let mut shaken = Simulation::new(p.clone()).unwrap();
+    let mut calm = Simulation::new(p.clone()).unwrap();
+    let mut worst: f64 = 0.0;
+    let dt = p.solver.time_step;
+    while shaken.time() < end {
+        let t = shaken.time();
+        let g = common::linear(&burst, t, dt);
+        shaken.advance(dt, g, g).unwrap();
+        calm.advance(dt, Default::default(), Default::default()).unwrap();
+        worst = worst.max(compare_runs(&shaken, &calm));
+    }
+    println!("largest difference with equal tower motion: {worst:e}");
+    assert!(worst <= 1e-12, "{worst}");
+    // The inputs did arrive: the towers moved.
+    assert!(shaken.tower_displacements().0.abs() > 0.0 || burst(end) == 0.0);
+}
+
+#[test]
+fn wave_passage_amplifies_the_response() {
+    let calm = crossing(&Parameters::mg1(), &still, 0.0).unwrap();
+    let mut slow = Parameters::mg1();
+    let fast = crossing(&slow, &burst, 0.0).unwrap();
+    slow.ground.wave_speed = 500.0;
+    let slower = crossing(&slow, &burst, 0.0).unwrap();
+    let peak = |s: &Simulation| s.state().maxima.max_beam_acceleration.iter().cloned().fold(0.0, f64::max);
+    let (a0, a1, a2) = (
+        calm.state().maxima.max_acceleration,
+        fast.state().maxima.max_acceleration,
+        slower.state().maxima.max_acceleration,
+    );
+    println!("peak mass acceleration: calm {a0:.4}, c = 1000 m/s {a1:.4}, c = 500 m/s {a2:.4} m/s^2");
+    println!(
+        "peak beam acceleration: calm {:.4}, c = 1000 m/s {:.4}, c = 500 m/s {:.4} m/s^2",
+        peak(&calm),
+        peak(&fast),
+        peak(&slower)
+    );
+    assert!(a1 > 1.5 * a0 && a2 > a1);
+    assert!(peak(&fast) > 1.5 * peak(&calm) && peak(&slower) > peak(&fast));
+}
+
+#[test]
+fn right_tower_lags_the_left_by_span_over_wave_speed() {
+    let p = Parameters::mg1();
+    let lag = p.bridge.span / p.ground.wave_speed;
+    let mut sim = Simulation::new(p.clone()).unwrap();
+    let mut worst: f64 = 0.0;
+    run_until(&mut sim, 3.0, 0.01, &burst, &still, |s| {
+        let (left, right) = s.tower_displacements();
+        assert!((left - burst(s.time())).abs() < 1e-15);
+        // Between samples the history is linear: compare with the interpolated record.
+        let t = s.time() - lag;
+        let (t0, t1) = ((t / 0.01).floor() * 0.01, (t / 0.01).floor() * 0.01 + 0.01);
+        let expected =
+            if t <= 0.0 { burst(0.0) } else { burst(t0) + (burst(t1) - burst(t0)) * (t - t0) / 0.01 };
+        worst = worst.max((right - expected).abs());
+    })
+    .unwrap();
+    assert!(worst < 1e-12, "{worst}");
+}
+
+#[test]
+fn lagged_input_works_for_any_step_pattern() {
+    // A lag longer than the communication step and uneven steps: same tower motion.
+    let mut p = Parameters::mg1();
+    p.ground.wave_speed = 20.0; // lag 4 s
+    let mut sim = Simulation::new(p).unwrap();
+    let linear = |t: f64| 0.01 * t;
+    let mut t = 0.0;
+    for (i, h) in [0.003, 0.02, 0.1, 0.007].iter().cycle().take(200).enumerate() {
+        let g = maglev_bridge::LinearInput { value: linear(t), rate: 0.01 };
+        sim.advance(*h, g, Default::default()).unwrap();
+        t += h;
+        let right = sim.tower_displacements().1;
+        let expected = linear((sim.time() - 4.0).max(0.0));
+        assert!((right - expected).abs() < 1e-14, "step {i}: {right} vs {expected}");
+    }
+}
