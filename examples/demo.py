@@ -1,0 +1,106 @@
+"""Main demo: MaglevBridge.fmu through fmpy on the embedded default scenario.
+
+MG-1 at the first resonant speed crosses the suspension bridge while the Chi-Chi 1999 TAP017 EW
+record (in the FMU's resources/, with its provenance) shakes the towers, wave speed 1000 m/s,
+the train entering at 42.5 s when the ground velocity peaks. The same crossing is also run
+without ground motion and with the constraint rule base, for comparison.
+
+Writes into the output folder: demo_histories.png, demo_beam.png, demo_summary.csv, and prints
+the summary. Usage: python examples/demo.py [FMU] [OUT]
+"""
+
+import csv
+import os
+import sys
+import zipfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from fmpy import read_model_description, simulate_fmu  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "python"))
+from maglev_tools.records import displacement, fmpy_input, read_at2  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+FMU = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "target", "fmu", "MaglevBridge.fmu")
+OUT = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "..", "out", "demo")
+STEP = 0.005
+
+
+def record_from_fmu(fmu, name="TAP017-E.AT2"):
+    folder = os.path.join(OUT, "resources")
+    with zipfile.ZipFile(fmu) as z:
+        z.extract(f"resources/{name}", OUT)
+    return read_at2(os.path.join(folder, name))
+
+
+def run(description, ground, start_values):
+    stop = description.defaultExperiment.stopTime
+    outputs = [f"vehicle[{k}].{q}" for k in range(1, 9) for q in ("gap", "acceleration", "controlEffort")]
+    outputs += ["bridge.midspanAcceleration", "bridge.midspanDeflection", "bridge.cableTensionIncrement"]
+    outputs += [f"bridge.maxAcceleration[{j}]" for j in range(1, 20)]
+    outputs += ["train.maxAcceleration", "train.minGap", "train.maxGap", "train.maxControlEffort",
+                "bridge.maxMidspanAcceleration", "solver.maxStepIterations"]
+    return simulate_fmu(FMU, start_values=start_values, input=ground, output=outputs, stop_time=float(stop),
+                        step_size=STEP, output_interval=STEP, fmi_type="CoSimulation")
+
+
+def main():
+    os.makedirs(OUT, exist_ok=True)
+    description = read_model_description(FMU)
+    record = displacement(record_from_fmu(FMU))
+    still = fmpy_input(type(record)(record.title, record.dt, np.zeros_like(record.values)))
+    shaken = fmpy_input(record)
+    cases = {
+        "smooth, no ground motion": run(description, still, {}),
+        "seismic (TAP017 EW, c = 1000 m/s)": run(description, shaken, {}),
+        "seismic with constraint rule base": run(description, shaken, {"control.constraints": True}),
+    }
+    entry = 42.5
+    fig, axes = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
+    for label, r in cases.items():
+        t = r["time"]
+        window = (t >= entry - 0.5) & (t <= entry + 3.5)
+        axes[0].plot(t[window], r["vehicle[8].gap"][window], label=label)
+        axes[1].plot(t[window], r["vehicle[8].acceleration"][window], label=label)
+        axes[2].plot(t[window], r["bridge.midspanAcceleration"][window], label=label)
+    axes[0].set_ylabel("gap of last mass (m)")
+    axes[1].set_ylabel("acceleration of last mass (m/s²)")
+    axes[2].set_ylabel("mid-span acceleration (m/s²)")
+    axes[2].set_xlabel("time (s)")
+    axes[0].legend(fontsize=8)
+    axes[0].set_title("MG-1 at 218 km/h crossing the suspension bridge (MaglevBridge.fmu via fmpy)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, "demo_histories.png"), dpi=120)
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    x = np.arange(1, 20) / 20
+    for label, r in cases.items():
+        ax.plot(x, [r[f"bridge.maxAcceleration[{j}]"][-1] for j in range(1, 20)], marker="o", label=label)
+    ax.axhline(0.5 * 9.81, color="grey", linestyle=":", label="0.5 g")
+    ax.set_xlabel("x / L")
+    ax.set_ylabel("max |beam acceleration| (m/s²)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, "demo_beam.png"), dpi=120)
+
+    columns = ["train.maxAcceleration", "train.minGap", "train.maxGap", "train.maxControlEffort",
+               "bridge.maxMidspanAcceleration", "solver.maxStepIterations"]
+    with open(os.path.join(OUT, "demo_summary.csv"), "w", newline="") as f:
+        f.write(f"# MaglevBridge.fmu GUID {description.guid}; record {record.title}; entry {entry} s\n")
+        writer = csv.writer(f)
+        writer.writerow(["case"] + columns + ["max beam acceleration (m/s2)"])
+        print(f"{'case':38s} a_v,max  gap min  gap max  effort  a_b,mid  a_b,max")
+        for label, r in cases.items():
+            row = [r[c][-1] for c in columns]
+            peak_beam = max(r[f"bridge.maxAcceleration[{j}]"][-1] for j in range(1, 20))
+            writer.writerow([label] + [f"{v:.6g}" for v in row] + [f"{peak_beam:.6g}"])
+            print(f"{label:38s} {row[0]:7.3f}  {row[1]:7.4f}  {row[2]:7.4f}  {row[3]:6.3f}  {row[4]:7.3f}  {peak_beam:7.3f}")
+    print(f"wrote {OUT}/demo_histories.png, demo_beam.png, demo_summary.csv")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,644 @@
+//! The FMI 2.0 functions, generic over the model. [`crate::export_fmi2`] exports one
+//! `extern "C"` wrapper per function that calls the function of the same name here.
+//!
+//! # Safety
+//! Every function expects the arguments the FMI 2.0 standard prescribes (valid pointers of the
+//! given lengths or NULL where a length is 0). Within that contract they are sound: NULL,
+//! misaligned and oversized arguments, unknown instance or state pointers (best effort, by a
+//! magic header), wrong call sequences and panics are reported as errors, never UB or unwinding.
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use std::any::TypeId;
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+use fmu_model::{Interface, LogCategory, Model};
+
+use crate::ffi::*;
+use crate::fmu_state::{self, Snapshot, SNAPSHOT_MAGIC};
+use crate::instance::{
+    api, c_text, error, panic_message, Api, CallResult, Failure, Instance, LayerState, Logger, StatusAnswer,
+    INSTANCE_MAGIC,
+};
+use crate::uri::file_uri_to_path;
+
+/// The instance behind `c`, if it is a live instance of model `M`.
+unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+    let p = c.cast::<Instance<M>>();
+    if p.is_null() || !p.is_aligned() {
+        return None;
+    }
+    // SAFETY: `p` is non-null and aligned; the importer passes a pointer from fmi2Instantiate.
+    // Only the repr(C) header is read before the type is confirmed.
+    unsafe {
+        if ptr::addr_of!((*p).magic).read() != INSTANCE_MAGIC
+            || ptr::addr_of!((*p).type_id).read() != TypeId::of::<M>()
+        {
+            return None;
+        }
+        Some(&mut *p)
+    }
+}
+
+/// Runs `body` on the instance `c` as function `api`; an invalid `c` gives fmi2Error.
+fn with<M: Model>(
+    c: fmi2Component,
+    api: Api,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> fmi2Status {
+    // The instance-level call catches model panics; this outer guard covers the rest.
+    catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: see `instance`.
+        match unsafe { instance::<M>(c) } {
+            Some(inst) => inst.call(api, body),
+            None => fmi2Error,
+        }
+    }))
+    .unwrap_or(fmi2Fatal)
+}
+
+/// `n` elements at `p` as a slice; NULL is allowed only for `n == 0`.
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(error(format!("{what} is NULL but the count is {n}")));
+    }
+    if !p.is_aligned() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(error(format!("{what} is misaligned or the count {n} is too large")));
+    }
+    // SAFETY: non-null, aligned, size in range; the importer guarantees `n` valid elements.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// Mutable variant of [`slice`].
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    // SAFETY: checked like `slice`; the importer guarantees `n` writable elements.
+    unsafe {
+        slice(p.cast_const(), n, what)?;
+        Ok(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+/// A writable out-parameter.
+unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Failure> {
+    // SAFETY: as `slice_mut` with one element.
+    Ok(&mut unsafe { slice_mut(p, 1, what) }?[0])
+}
+
+/// The FMU state copy behind `s`, if it is a live copy of model `M`.
+unsafe fn snapshot<'a, M: Model>(s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, Failure> {
+    let p = s.cast::<Snapshot<M>>();
+    if p.is_null() {
+        return Err(error("FMUstate is NULL"));
+    }
+    // SAFETY: non-null; alignment checked before the header is read, then the type confirmed.
+    unsafe {
+        if !p.is_aligned()
+            || ptr::addr_of!((*p).magic).read() != SNAPSHOT_MAGIC
+            || ptr::addr_of!((*p).type_id).read() != TypeId::of::<M>()
+        {
+            return Err(error("FMUstate is not a live FMU state of this model (freed or foreign)"));
+        }
+        Ok(&mut *p)
+    }
+}
+
+/// Stores `snap` in `*slot`: a new allocation if `*slot` is NULL, else overwriting that copy.
+unsafe fn store_snapshot<M: Model>(slot: *mut fmi2FMUstate, snap: Snapshot<M>) -> CallResult {
+    // SAFETY: `slot` is checked by `out`; an existing copy is validated by `snapshot`.
+    unsafe {
+        let slot = out(slot, "FMUstate")?;
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(snap)).cast();
+        } else {
+            *snapshot::<M>(*slot)? = snap;
+        }
+    }
+    Ok(fmi2OK)
+}
+
+fn check_capability(ok: bool, what: &str) -> Result<(), Failure> {
+    if ok {
+        Ok(())
+    } else {
+        Err(error(format!("not supported by this FMU ({what}=false)")))
+    }
+}
+
+/// fmi2GetTypesPlatform: `"default"`.
+pub fn fmi2GetTypesPlatform<M: Model>() -> fmi2String {
+    c"default".as_ptr()
+}
+
+/// fmi2GetVersion: `"2.0"`.
+pub fn fmi2GetVersion<M: Model>() -> fmi2String {
+    c"2.0".as_ptr()
+}
+
+/// fmi2SetDebugLogging: switches all (nCategories = 0) or the named categories.
+pub unsafe fn fmi2SetDebugLogging<M: Model>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2SetDebugLogging, |inst| {
+        // SAFETY: FMI contract; each entry is NULL or a C string.
+        let names = unsafe { slice(categories, n, "categories") }?;
+        let names: Vec<Option<&str>> = names
+            .iter()
+            .map(|&p| (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_str().ok()).flatten())
+            .collect();
+        inst.set_debug_logging(on != fmi2False, &names)
+    })
+}
+
+unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+    // SAFETY: FMI contract: NULL or a NUL-terminated string.
+    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_str().ok()).flatten()
+}
+
+/// fmi2Instantiate: checks type, GUID and arguments, then creates the model.
+pub unsafe fn fmi2Instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let body = || -> fmi2Component {
+        // SAFETY: FMI contract for every pointer argument.
+        let Ok(functions) = (unsafe { out(functions.cast_mut(), "functions") }) else {
+            return ptr::null_mut(); // no logger to report to
+        };
+        let logger = Logger::new(functions, logging_on != fmi2False);
+        let name = unsafe { c_str(instance_name) }.unwrap_or("");
+        let name_c = c_text(name);
+        let fail = |message: String| -> fmi2Component {
+            logger.log(
+                name_c.as_ptr(),
+                LogCategory::Error,
+                fmi2Error,
+                &format!("fmi2Instantiate: {message}"),
+            );
+            ptr::null_mut()
+        };
+        if name.is_empty() {
+            return fail("instanceName must be a non-empty UTF-8 string".into());
+        }
+        if fmu_type != fmi2CoSimulation {
+            return fail(format!(
+                "fmuType {} is not supported: this FMU implements Co-Simulation (fmi2CoSimulation = 1) only",
+                fmu_type.0
+            ));
+        }
+        let iface = match catch_unwind(Interface::of::<M>) {
+            Ok(Ok(iface)) => iface,
+            Ok(Err(e)) => return fail(format!("the model's variable table is invalid: {e}")),
+            Err(p) => return fail(format!("panic in model code: {}", panic_message(&*p))),
+        };
+        let Some(guid) = (unsafe { c_str(guid) }) else {
+            return fail("fmuGUID is NULL or not UTF-8".into());
+        };
+        if guid != iface.guid() {
+            return fail(format!(
+                "fmuGUID {guid} does not match this binary's GUID {} (modelDescription.xml and binary are from different builds)",
+                iface.guid()
+            ));
+        }
+        let resource_dir = match unsafe { c_str(resource_location) } {
+            None => None,
+            Some(uri) => {
+                let path = file_uri_to_path(uri);
+                if path.is_none() {
+                    logger.log(
+                        name_c.as_ptr(),
+                        LogCategory::Warning,
+                        fmi2Warning,
+                        &format!("fmi2Instantiate: fmuResourceLocation \"{uri}\" is not a local file URI; no resources"),
+                    );
+                }
+                path
+            }
+        };
+        let model = match catch_unwind(AssertUnwindSafe(|| M::instantiate(resource_dir.as_deref()))) {
+            Ok(Ok(m)) => m,
+            Ok(Err(e)) => return fail(e.message),
+            Err(p) => return fail(format!("panic in model code: {}", panic_message(&*p))),
+        };
+        let inst = Instance {
+            magic: INSTANCE_MAGIC,
+            type_id: TypeId::of::<M>(),
+            name: name_c.clone(),
+            logger,
+            iface,
+            resource_dir,
+            model,
+            layer: LayerState::initial(),
+        };
+        if inst.logger.enabled(LogCategory::Events) {
+            inst.log(
+                LogCategory::Events,
+                fmi2OK,
+                &format!("fmi2Instantiate: {} instantiated", inst.iface.info().model_identifier),
+            );
+        }
+        Box::into_raw(Box::new(inst)).cast()
+    };
+    catch_unwind(AssertUnwindSafe(body)).unwrap_or(ptr::null_mut())
+}
+
+/// fmi2FreeInstance: frees the instance; NULL and unknown pointers are ignored.
+pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: a live instance was allocated by `Box` in fmi2Instantiate.
+        if let Some(inst) = unsafe { instance::<M>(c) } {
+            inst.magic = 0;
+            drop(unsafe { Box::from_raw(inst as *mut Instance<M>) });
+        }
+    }));
+}
+
+/// fmi2SetupExperiment: stores tolerance, start and stop time.
+pub unsafe fn fmi2SetupExperiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2SetupExperiment, |inst| {
+        let tol = (tolerance_defined != fmi2False).then_some(tolerance);
+        let stop = (stop_defined != fmi2False).then_some(stop);
+        inst.setup_experiment(tol, start, stop)
+    })
+}
+
+/// fmi2EnterInitializationMode.
+pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, api::fmi2EnterInitializationMode, |inst| inst.enter_initialization())
+}
+
+/// fmi2ExitInitializationMode: the model validates its parameters.
+pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, api::fmi2ExitInitializationMode, |inst| inst.exit_initialization())
+}
+
+/// fmi2Terminate.
+pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, api::fmi2Terminate, |inst| inst.terminate())
+}
+
+/// fmi2Reset: a fresh model, state instantiated, logging settings kept.
+pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, api::fmi2Reset, |inst| inst.reset())
+}
+
+macro_rules! getter {
+    ($(#[$doc:meta])* $name:ident, $t:ty, $method:ident) => {
+        $(#[$doc])*
+        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $t) -> fmi2Status {
+            with::<M>(c, api::$name, |inst| {
+                // SAFETY: FMI contract: `nvr` elements each.
+                let (vrs, out) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+                inst.$method(vrs, out)
+            })
+        }
+    };
+}
+
+macro_rules! setter {
+    ($(#[$doc:meta])* $name:ident, $t:ty, $method:ident) => {
+        $(#[$doc])*
+        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $t) -> fmi2Status {
+            with::<M>(c, api::$name, |inst| {
+                // SAFETY: FMI contract: `nvr` elements each.
+                let (vrs, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
+                inst.$method(vrs, values)
+            })
+        }
+    };
+}
+
+getter!(/// fmi2GetReal.
+    fmi2GetReal, fmi2Real, get_real);
+getter!(/// fmi2GetInteger.
+    fmi2GetInteger, fmi2Integer, get_integer);
+getter!(/// fmi2GetBoolean.
+    fmi2GetBoolean, fmi2Boolean, get_boolean);
+setter!(/// fmi2SetReal: checks causality rules and min/max first, then sets all.
+    fmi2SetReal, fmi2Real, set_real);
+setter!(/// fmi2SetInteger: checks causality rules and min/max first, then sets all.
+    fmi2SetInteger, fmi2Integer, set_integer);
+setter!(/// fmi2SetBoolean: checks causality rules first, then sets all.
+    fmi2SetBoolean, fmi2Boolean, set_boolean);
+
+/// fmi2GetString: there are no String variables.
+pub unsafe fn fmi2GetString<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2GetString, |inst| {
+        // SAFETY: FMI contract.
+        let vrs = unsafe { slice(vr, nvr, "vr[]")? };
+        unsafe { slice_mut(value, nvr, "value[]")? };
+        inst.string_access(vrs)
+    })
+}
+
+/// fmi2SetString: there are no String variables.
+pub unsafe fn fmi2SetString<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2SetString, |inst| {
+        // SAFETY: FMI contract.
+        let vrs = unsafe { slice(vr, nvr, "vr[]")? };
+        unsafe { slice(value, nvr, "value[]")? };
+        inst.string_access(vrs)
+    })
+}
+
+/// fmi2GetFMUstate: a copy of model and layer state (new, or overwriting `*state`).
+pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with::<M>(c, api::fmi2GetFMUstate, |inst| {
+        check_capability(inst.iface.info().capabilities.can_get_and_set_fmu_state, "canGetAndSetFMUstate")?;
+        let snap = Snapshot::new(inst.model.clone(), inst.layer);
+        // SAFETY: FMI contract.
+        unsafe { store_snapshot(state, snap) }
+    })
+}
+
+/// fmi2SetFMUstate: restores model and layer state from a copy.
+pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with::<M>(c, api::fmi2SetFMUstate, |inst| {
+        check_capability(inst.iface.info().capabilities.can_get_and_set_fmu_state, "canGetAndSetFMUstate")?;
+        // SAFETY: validated by `snapshot`.
+        let snap = unsafe { snapshot::<M>(state)? };
+        inst.model = snap.model.clone();
+        inst.layer = snap.layer;
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2FreeFMUstate: frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.
+pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with::<M>(c, api::fmi2FreeFMUstate, |_inst| {
+        // SAFETY: FMI contract; the copy was allocated by `Box` in this module.
+        unsafe {
+            let slot = out(state, "FMUstate")?;
+            if slot.is_null() {
+                return Ok(fmi2OK);
+            }
+            let snap = snapshot::<M>(*slot)?;
+            snap.magic = 0;
+            drop(Box::from_raw(snap as *mut Snapshot<M>));
+            *slot = ptr::null_mut();
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// The serialized bytes of a copy (computed once).
+fn snapshot_bytes<'a, M: Model>(inst: &Instance<M>, snap: &'a mut Snapshot<M>) -> Result<&'a [u8], Failure> {
+    check_capability(inst.iface.info().capabilities.can_serialize_fmu_state, "canSerializeFMUstate")?;
+    if snap.bytes.is_none() {
+        snap.bytes = Some(fmu_state::serialize(&inst.iface, snap)?);
+    }
+    Ok(snap.bytes.as_deref().unwrap_or_default())
+}
+
+/// fmi2SerializedFMUstateSize.
+pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2SerializedFMUstateSize, |inst| {
+        // SAFETY: validated by `snapshot` and `out`.
+        let (snap, size) = unsafe { (snapshot::<M>(state)?, out(size, "size")?) };
+        *size = snapshot_bytes(inst, snap)?.len();
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2SerializeFMUstate: `size` must equal fmi2SerializedFMUstateSize.
+pub unsafe fn fmi2SerializeFMUstate<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    buffer: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2SerializeFMUstate, |inst| {
+        // SAFETY: validated by `snapshot`.
+        let snap = unsafe { snapshot::<M>(state)? };
+        let bytes = snapshot_bytes(inst, snap)?;
+        if size != bytes.len() {
+            return Err(error(format!("size {size} does not match the serialized size {}", bytes.len())));
+        }
+        // SAFETY: FMI contract: `size` writable bytes.
+        let dst = unsafe { slice_mut(buffer.cast::<u8>(), size, "serializedState")? };
+        dst.copy_from_slice(bytes);
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2DeSerializeFMUstate: refuses bytes from another model, build or format, and corrupt bytes.
+pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
+    c: fmi2Component,
+    buffer: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2DeSerializeFMUstate, |inst| {
+        check_capability(inst.iface.info().capabilities.can_serialize_fmu_state, "canSerializeFMUstate")?;
+        // SAFETY: FMI contract: `size` readable bytes.
+        let bytes = unsafe { slice(buffer.cast::<u8>(), size, "serializedState")? };
+        let (layer, payload) = fmu_state::parse(&inst.iface, bytes)?;
+        let mut model = inst.model.clone();
+        model.restore_state(payload)?;
+        let mut snap = Snapshot::new(model, layer);
+        snap.bytes = Some(bytes.to_vec());
+        // SAFETY: FMI contract.
+        unsafe { store_snapshot(state, snap) }
+    })
+}
+
+/// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=false).
+pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
+    c: fmi2Component,
+    _unknowns: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _knowns: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2GetDirectionalDerivative, |_| {
+        Err(error("not supported by this FMU (providesDirectionalDerivative=false)"))
+    })
+}
+
+/// fmi2SetRealInputDerivatives: forwarded to the model if canInterpolateInputs.
+pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2SetRealInputDerivatives, |inst| {
+        // SAFETY: FMI contract: `nvr` elements each.
+        let (vrs, orders, values) = unsafe {
+            (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?)
+        };
+        inst.set_input_derivatives(vrs, orders, values)
+    })
+}
+
+/// fmi2GetRealOutputDerivatives: up to maxOutputDerivativeOrder.
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2GetRealOutputDerivatives, |inst| {
+        // SAFETY: FMI contract: `nvr` elements each.
+        let (vrs, orders, out) = unsafe {
+            (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice_mut(value, nvr, "value[]")?)
+        };
+        inst.get_output_derivatives(vrs, orders, out)
+    })
+}
+
+/// fmi2DoStep: synchronous; checks the communication point, step size and stop time.
+pub unsafe fn fmi2DoStep<M: Model>(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    with::<M>(c, api::fmi2DoStep, |inst| inst.do_step(t, h))
+}
+
+/// fmi2CancelStep: there is never an asynchronous step to cancel.
+pub unsafe fn fmi2CancelStep<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, api::fmi2CancelStep, |_| {
+        Err(error(
+            "fmi2DoStep never returns fmi2Pending here (canRunAsynchronuously=false): there is no step to cancel",
+        ))
+    })
+}
+
+fn status_call<M: Model, T>(
+    c: fmi2Component,
+    a: Api,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    pick: impl FnOnce(StatusAnswer) -> Option<T>,
+) -> fmi2Status {
+    with::<M>(c, a, |inst| {
+        // SAFETY: FMI contract: one writable element.
+        let slot = unsafe { out(value, "value")? };
+        match pick(inst.status_query(a, kind)?) {
+            Some(v) => {
+                *slot = v;
+                Ok(fmi2OK)
+            }
+            None => Ok(fmi2Discard),
+        }
+    })
+}
+
+/// fmi2GetStatus: fmi2DoStepStatus gives the status of the last fmi2DoStep.
+pub unsafe fn fmi2GetStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    status_call::<M, _>(c, api::fmi2GetStatus, s, value, |a| match a {
+        StatusAnswer::Status(st) => Some(st),
+        _ => None,
+    })
+}
+
+/// fmi2GetRealStatus: fmi2LastSuccessfulTime.
+pub unsafe fn fmi2GetRealStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    status_call::<M, _>(c, api::fmi2GetRealStatus, s, value, |a| match a {
+        StatusAnswer::Real(t) => Some(t),
+        _ => None,
+    })
+}
+
+/// fmi2GetIntegerStatus: no Integer status exists (fmi2Discard).
+pub unsafe fn fmi2GetIntegerStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    status_call::<M, _>(c, api::fmi2GetIntegerStatus, s, value, |_| None)
+}
+
+/// fmi2GetBooleanStatus: fmi2Terminated (the model asked to stop).
+pub unsafe fn fmi2GetBooleanStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    status_call::<M, _>(c, api::fmi2GetBooleanStatus, s, value, |a| match a {
+        StatusAnswer::Boolean(b) => Some(if b { fmi2True } else { fmi2False }),
+        _ => None,
+    })
+}
+
+/// fmi2GetStringStatus: no asynchronous step, so no pending status (fmi2Discard).
+pub unsafe fn fmi2GetStringStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    status_call::<M, _>(c, api::fmi2GetStringStatus, s, value, |_| None)
+}
+
+macro_rules! model_exchange {
+    ($($name:ident($($arg:ident: $t:ty),*);)*) => {$(
+        /// Model Exchange function: fmi2Error (this FMU is Co-Simulation only).
+        pub unsafe fn $name<M: Model>(c: fmi2Component, $(_: $t),*) -> fmi2Status {
+            with::<M>(c, api::$name, |_| {
+                Err(error("Model Exchange is not supported: this FMU implements Co-Simulation only"))
+            })
+        }
+    )*};
+}
+
+model_exchange! {
+    fmi2EnterEventMode();
+    fmi2NewDiscreteStates(info: *mut fmi2EventInfo);
+    fmi2EnterContinuousTimeMode();
+    fmi2CompletedIntegratorStep(no_set: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean);
+    fmi2SetTime(time: fmi2Real);
+    fmi2SetContinuousStates(x: *const fmi2Real, nx: usize);
+    fmi2GetDerivatives(dx: *mut fmi2Real, nx: usize);
+    fmi2GetEventIndicators(z: *mut fmi2Real, nz: usize);
+    fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize);
+    fmi2GetNominalsOfContinuousStates(x: *mut fmi2Real, nx: usize);
+}

@@ -1,0 +1,683 @@
+//! One FMU instance: the Co-Simulation state machine, logging and the checked operations.
+//! Everything here is safe Rust; raw pointers are handled in `entry`.
+
+use std::any::TypeId;
+use std::ffi::{c_char, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+
+use fmu_model::{
+    Causality, Experiment, Initial, Interface, LogCategory, Model, ModelError, StepError, VarType,
+    Variability, Variable,
+};
+
+use crate::ffi::*;
+
+/// Marks live instances (`"FMI2INST"`); cleared when the instance is freed.
+pub(crate) const INSTANCE_MAGIC: u64 = u64::from_be_bytes(*b"FMI2INST");
+
+/// States of the FMI 2.0 Co-Simulation state machine that this layer can reach
+/// (no asynchronous doStep, so never stepInProgress or stepCanceled).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Phase {
+    Instantiated = 1,
+    InitializationMode = 2,
+    StepComplete = 4,
+    StepFailed = 8,
+    Terminated = 16,
+    Error = 32,
+    Fatal = 64,
+}
+
+impl Phase {
+    pub(crate) const ALL: [Phase; 7] = [
+        Phase::Instantiated,
+        Phase::InitializationMode,
+        Phase::StepComplete,
+        Phase::StepFailed,
+        Phase::Terminated,
+        Phase::Error,
+        Phase::Fatal,
+    ];
+
+    /// Name as in the FMI 2.0 state machine.
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Phase::Instantiated => "instantiated",
+            Phase::InitializationMode => "initializationMode",
+            Phase::StepComplete => "stepComplete",
+            Phase::StepFailed => "stepFailed",
+            Phase::Terminated => "terminated",
+            Phase::Error => "error",
+            Phase::Fatal => "fatal",
+        }
+    }
+}
+
+/// An FMI function: its name and the states it may be called in.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Api {
+    pub(crate) name: &'static str,
+    allowed: u8,
+}
+
+const INST: u8 = Phase::Instantiated as u8;
+const INIT: u8 = Phase::InitializationMode as u8;
+const DONE: u8 = Phase::StepComplete as u8;
+const FAIL: u8 = Phase::StepFailed as u8;
+const TERM: u8 = Phase::Terminated as u8;
+const ERR: u8 = Phase::Error as u8;
+const ANY_BUT_FATAL: u8 = INST | INIT | DONE | FAIL | TERM | ERR;
+const READABLE: u8 = INIT | DONE | FAIL | TERM | ERR;
+
+macro_rules! apis {
+    ($($name:ident: $mask:expr;)*) => {
+        /// Allowed states of every instance function (FMI 2.0 section 4.2.4).
+        #[allow(non_upper_case_globals)]
+        pub(crate) mod api {
+            use super::*;
+            $(pub(crate) const $name: Api = Api { name: stringify!($name), allowed: $mask };)*
+        }
+    };
+}
+
+apis! {
+    fmi2SetDebugLogging: ANY_BUT_FATAL;
+    fmi2SetupExperiment: INST;
+    fmi2EnterInitializationMode: INST;
+    fmi2ExitInitializationMode: INIT;
+    fmi2Terminate: DONE | FAIL;
+    fmi2Reset: ANY_BUT_FATAL;
+    fmi2GetReal: READABLE;
+    fmi2GetInteger: READABLE;
+    fmi2GetBoolean: READABLE;
+    fmi2GetString: READABLE;
+    fmi2SetReal: INST | INIT | DONE;
+    fmi2SetInteger: INST | INIT | DONE;
+    fmi2SetBoolean: INST | INIT | DONE;
+    fmi2SetString: INST | INIT | DONE;
+    fmi2GetFMUstate: ANY_BUT_FATAL;
+    fmi2SetFMUstate: ANY_BUT_FATAL;
+    fmi2FreeFMUstate: ANY_BUT_FATAL;
+    fmi2SerializedFMUstateSize: ANY_BUT_FATAL;
+    fmi2SerializeFMUstate: ANY_BUT_FATAL;
+    fmi2DeSerializeFMUstate: ANY_BUT_FATAL;
+    fmi2GetDirectionalDerivative: READABLE;
+    fmi2SetRealInputDerivatives: INST | INIT | DONE;
+    fmi2GetRealOutputDerivatives: DONE | FAIL | TERM | ERR;
+    fmi2DoStep: DONE;
+    fmi2CancelStep: ANY_BUT_FATAL;
+    fmi2GetStatus: DONE | FAIL | TERM;
+    fmi2GetRealStatus: DONE | FAIL | TERM;
+    fmi2GetIntegerStatus: DONE | FAIL | TERM;
+    fmi2GetBooleanStatus: DONE | FAIL | TERM;
+    fmi2GetStringStatus: DONE | FAIL | TERM;
+    fmi2EnterEventMode: ANY_BUT_FATAL;
+    fmi2NewDiscreteStates: ANY_BUT_FATAL;
+    fmi2EnterContinuousTimeMode: ANY_BUT_FATAL;
+    fmi2CompletedIntegratorStep: ANY_BUT_FATAL;
+    fmi2SetTime: ANY_BUT_FATAL;
+    fmi2SetContinuousStates: ANY_BUT_FATAL;
+    fmi2GetDerivatives: ANY_BUT_FATAL;
+    fmi2GetEventIndicators: ANY_BUT_FATAL;
+    fmi2GetContinuousStates: ANY_BUT_FATAL;
+    fmi2GetNominalsOfContinuousStates: ANY_BUT_FATAL;
+}
+
+impl Api {
+    fn allows(self, phase: Phase) -> bool {
+        self.allowed & phase as u8 != 0
+    }
+
+    /// The states this function may be called in, for messages.
+    fn allowed_names(self) -> String {
+        let names: Vec<&str> = Phase::ALL.iter().filter(|p| self.allows(**p)).map(|p| p.name()).collect();
+        if names.is_empty() {
+            "none".into()
+        } else {
+            names.join(", ")
+        }
+    }
+}
+
+/// Why a call failed: reported as fmi2Error, or fmi2Fatal when `fatal`.
+#[derive(Debug)]
+pub(crate) struct Failure {
+    pub(crate) fatal: bool,
+    pub(crate) message: String,
+}
+
+/// An fmi2Error failure.
+pub(crate) fn error(message: impl Into<String>) -> Failure {
+    Failure { fatal: false, message: message.into() }
+}
+
+impl From<ModelError> for Failure {
+    fn from(e: ModelError) -> Self {
+        Failure { fatal: e.category == LogCategory::Fatal, message: e.message }
+    }
+}
+
+/// Result of an instance operation: fmi2OK/Warning/Discard, or a failure.
+pub(crate) type CallResult = Result<fmi2Status, Failure>;
+
+/// Text of a panic payload.
+pub(crate) fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "non-string panic payload".into()
+    }
+}
+
+/// A C string for a message: interior NULs are shown as `\0`.
+pub(crate) fn c_text(s: &str) -> CString {
+    CString::new(s.replace('\0', "\\0")).unwrap_or_default()
+}
+
+/// The importer's logger with the per-category switches of fmi2SetDebugLogging.
+pub(crate) struct Logger {
+    callback: Option<fmi2CallbackLogger>,
+    environment: fmi2ComponentEnvironment,
+    enabled: [bool; LogCategory::ALL.len()],
+}
+
+impl Logger {
+    /// With `logging_on` every category is on; otherwise only errors and fatal errors.
+    pub(crate) fn new(functions: &fmi2CallbackFunctions, logging_on: bool) -> Self {
+        let mut enabled = [logging_on; LogCategory::ALL.len()];
+        enabled[LogCategory::Error.index()] = true;
+        enabled[LogCategory::Fatal.index()] = true;
+        Self { callback: functions.logger, environment: functions.componentEnvironment, enabled }
+    }
+
+    pub(crate) fn enabled(&self, category: LogCategory) -> bool {
+        self.callback.is_some() && self.enabled[category.index()]
+    }
+
+    /// Sends `message` if the category is on; the text is passed as the argument of `"%s"`.
+    pub(crate) fn log(
+        &self,
+        instance_name: *const c_char,
+        category: LogCategory,
+        status: fmi2Status,
+        message: &str,
+    ) {
+        let Some(callback) = self.callback.filter(|_| self.enabled(category)) else {
+            return;
+        };
+        let category = c_text(category.name());
+        let message = c_text(message);
+        // SAFETY: the importer supplied this logger in fmi2Instantiate; every string is a
+        // valid NUL-terminated C string that outlives the call, and the format is "%s".
+        unsafe {
+            callback(
+                self.environment,
+                instance_name,
+                status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+/// Layer state that belongs to an FMU state copy together with the model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct LayerState {
+    pub(crate) phase: Phase,
+    pub(crate) time: f64,
+    pub(crate) experiment: Experiment,
+    pub(crate) first_step: Option<f64>,
+    pub(crate) last_step_status: fmi2Status,
+    pub(crate) last_successful_time: f64,
+    pub(crate) terminated: bool,
+}
+
+impl LayerState {
+    pub(crate) fn initial() -> Self {
+        Self {
+            phase: Phase::Instantiated,
+            time: 0.0,
+            experiment: Experiment::default(),
+            first_step: None,
+            last_step_status: fmi2OK,
+            last_successful_time: 0.0,
+            terminated: false,
+        }
+    }
+}
+
+/// An FMU instance. `repr(C)` keeps `magic` and `type_id` at the start, so a foreign or freed
+/// instance pointer is recognised (best effort) before anything else is read.
+#[repr(C)]
+pub(crate) struct Instance<M: Model> {
+    pub(crate) magic: u64,
+    pub(crate) type_id: TypeId,
+    pub(crate) name: CString,
+    pub(crate) logger: Logger,
+    pub(crate) iface: Interface,
+    pub(crate) resource_dir: Option<PathBuf>,
+    pub(crate) model: M,
+    pub(crate) layer: LayerState,
+}
+
+fn var_type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+    }
+}
+
+/// Whether FMI 2.0 allows fmi2Set{Type} on `v` in `phase` (section 2.2.7, causality/initial).
+fn settable(v: &Variable, phase: Phase) -> bool {
+    let not_constant = v.variability != Variability::Constant;
+    let initial = v.effective_initial();
+    match phase {
+        Phase::Instantiated => {
+            not_constant
+                && (v.causality == Causality::Input
+                    || matches!(initial, Some(Initial::Exact | Initial::Approx)))
+        }
+        Phase::InitializationMode => {
+            not_constant && (v.causality == Causality::Input || initial == Some(Initial::Exact))
+        }
+        Phase::StepComplete => {
+            v.causality == Causality::Input
+                || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+        }
+        _ => false,
+    }
+}
+
+impl<M: Model> Instance<M> {
+    /// Logs through the importer's logger under this instance's name.
+    pub(crate) fn log(&self, category: LogCategory, status: fmi2Status, message: &str) {
+        self.logger.log(self.name.as_ptr(), category, status, message);
+    }
+
+    /// Runs `body` as function `api`: checks the state, catches panics, logs failures and
+    /// moves to the error (or fatal) state on fmi2Error (fmi2Fatal).
+    pub(crate) fn call(&mut self, api: Api, body: impl FnOnce(&mut Self) -> CallResult) -> fmi2Status {
+        if self.logger.enabled(LogCategory::Calls) {
+            self.log(
+                LogCategory::Calls,
+                fmi2OK,
+                &format!("{} (state {})", api.name, self.layer.phase.name()),
+            );
+        }
+        let result = if !api.allows(self.layer.phase) {
+            Err(error(format!(
+                "not allowed in state {} (allowed in: {})",
+                self.layer.phase.name(),
+                api.allowed_names()
+            )))
+        } else {
+            match catch_unwind(AssertUnwindSafe(|| body(self))) {
+                Ok(result) => result,
+                Err(payload) => Err(error(format!("panic in model code: {}", panic_message(&*payload)))),
+            }
+        };
+        match result {
+            Ok(status) => status,
+            Err(failure) => self.fail(api, failure),
+        }
+    }
+
+    fn fail(&mut self, api: Api, failure: Failure) -> fmi2Status {
+        let (category, status) = if failure.fatal || self.layer.phase == Phase::Fatal {
+            self.layer.phase = Phase::Fatal;
+            (LogCategory::Fatal, fmi2Fatal)
+        } else {
+            self.layer.phase = Phase::Error;
+            (LogCategory::Error, fmi2Error)
+        };
+        self.log(category, status, &format!("{}: {}", api.name, failure.message));
+        status
+    }
+
+    /// The variable `vr`, which must have base type `t`.
+    fn variable(&self, vr: u32, t: VarType) -> Result<&Variable, Failure> {
+        let v = self.iface.variable(vr).ok_or_else(|| error(format!("unknown value reference {vr}")))?;
+        if v.var_type != t {
+            return Err(error(format!(
+                "value reference {vr} (\"{}\") is a {} variable, not {}",
+                v.name,
+                var_type_name(v.var_type),
+                var_type_name(t)
+            )));
+        }
+        Ok(v)
+    }
+
+    /// Checks that `vr` may be set to `value` now (type, causality rules, bounds).
+    fn check_set(&self, vr: u32, t: VarType, value: Option<f64>) -> Result<(), Failure> {
+        let phase = self.layer.phase;
+        let v = self.variable(vr, t)?;
+        if !settable(v, phase) {
+            return Err(error(format!(
+                "\"{}\" (causality {:?}, variability {:?}) cannot be set in state {}",
+                v.name,
+                v.causality,
+                v.variability,
+                phase.name()
+            )));
+        }
+        if let Some(x) = value {
+            let lo = v.min.and_then(|m| m.as_f64());
+            let hi = v.max.and_then(|m| m.as_f64());
+            let inside = lo.map_or(true, |lo| x >= lo) && hi.map_or(true, |hi| x <= hi);
+            if !inside {
+                return Err(error(format!(
+                    "value {x} for \"{}\" is outside [{}, {}]",
+                    v.name,
+                    lo.map_or("-inf".into(), |l| l.to_string()),
+                    hi.map_or("inf".into(), |h| h.to_string())
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    pub(crate) fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
+        for (vr, slot) in vrs.iter().zip(out) {
+            self.variable(*vr, VarType::Real)?;
+            *slot = self.model.get_real(*vr)?;
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        for (vr, slot) in vrs.iter().zip(out) {
+            self.variable(*vr, VarType::Integer)?;
+            *slot = self.model.get_integer(*vr)?;
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [fmi2Boolean]) -> CallResult {
+        for (vr, slot) in vrs.iter().zip(out) {
+            self.variable(*vr, VarType::Boolean)?;
+            *slot = if self.model.get_boolean(*vr)? { fmi2True } else { fmi2False };
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        for (vr, x) in vrs.iter().zip(values) {
+            self.check_set(*vr, VarType::Real, Some(*x))?;
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            self.model.set_real(*vr, *x)?;
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        for (vr, x) in vrs.iter().zip(values) {
+            self.check_set(*vr, VarType::Integer, Some(f64::from(*x)))?;
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            self.model.set_integer(*vr, *x)?;
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[fmi2Boolean]) -> CallResult {
+        for vr in vrs {
+            self.check_set(*vr, VarType::Boolean, None)?;
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            self.model.set_boolean(*vr, *x != fmi2False)?;
+        }
+        Ok(fmi2OK)
+    }
+
+    /// There are no String variables: any value reference is an error.
+    pub(crate) fn string_access(&self, vrs: &[u32]) -> CallResult {
+        match vrs.first() {
+            None => Ok(fmi2OK),
+            Some(vr) => match self.iface.variable(*vr) {
+                Some(v) => Err(error(format!(
+                    "\"{}\" is a {} variable, not String",
+                    v.name,
+                    var_type_name(v.var_type)
+                ))),
+                None => {
+                    Err(error(format!("unknown value reference {vr} (this FMU has no String variables)")))
+                }
+            },
+        }
+    }
+
+    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> CallResult {
+        if categories.is_empty() {
+            self.logger.enabled = [on; LogCategory::ALL.len()];
+            return Ok(fmi2OK);
+        }
+        let mut picked = Vec::with_capacity(categories.len());
+        for name in categories {
+            let name = name.ok_or_else(|| error("a category name is NULL or not UTF-8"))?;
+            picked.push(LogCategory::from_name(name).ok_or_else(|| {
+                let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
+                error(format!("unknown log category \"{name}\" (known: {})", known.join(", ")))
+            })?);
+        }
+        for c in picked {
+            self.logger.enabled[c.index()] = on;
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> CallResult {
+        if !start.is_finite() {
+            return Err(error(format!("startTime {start} is not finite")));
+        }
+        if let Some(stop) = stop {
+            if stop.is_nan() || stop < start {
+                return Err(error(format!("stopTime {stop} is before startTime {start}")));
+            }
+        }
+        if tolerance.is_some_and(|t| t.is_nan() || t <= 0.0) {
+            return Err(error("tolerance must be > 0"));
+        }
+        self.layer.experiment = Experiment { start_time: start, stop_time: stop, tolerance };
+        self.layer.time = start;
+        self.layer.last_successful_time = start;
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn enter_initialization(&mut self) -> CallResult {
+        let experiment = self.layer.experiment;
+        self.model.enter_initialization(&experiment)?;
+        self.layer.phase = Phase::InitializationMode;
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn exit_initialization(&mut self) -> CallResult {
+        self.model.exit_initialization()?;
+        self.layer.phase = Phase::StepComplete;
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn terminate(&mut self) -> CallResult {
+        self.model.terminate()?;
+        self.layer.phase = Phase::Terminated;
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn reset(&mut self) -> CallResult {
+        self.model = M::instantiate(self.resource_dir.as_deref())?;
+        self.layer = LayerState::initial();
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        if self.logger.enabled(LogCategory::Calls) {
+            self.log(
+                LogCategory::Calls,
+                fmi2OK,
+                &format!("fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h})"),
+            );
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(error(format!("communicationStepSize must be finite and > 0, got {h}")));
+        }
+        let now = self.layer.time;
+        let tol = (1e-6 * h).max(8.0 * f64::EPSILON * now.abs().max(1.0));
+        let offset = (t - now).abs();
+        if offset.is_nan() || offset > tol {
+            return Err(error(format!(
+                "currentCommunicationPoint {t} does not match the FMU time {now} (tolerance {tol:e})"
+            )));
+        }
+        if !self.iface.info().capabilities.can_handle_variable_communication_step_size {
+            match self.layer.first_step {
+                Some(h0) if (h - h0).abs() > 1e-9 * h0 => {
+                    return Err(error(format!(
+                        "communicationStepSize {h} differs from the first step {h0} \
+                         (canHandleVariableCommunicationStepSize=false)"
+                    )))
+                }
+                _ => self.layer.first_step = Some(h),
+            }
+        }
+        if let Some(stop) = self.layer.experiment.stop_time {
+            if t + h > stop + tol {
+                return Err(error(format!("step to {} goes beyond stopTime {stop}", t + h)));
+            }
+        }
+        match self.model.do_step(t, h) {
+            Ok(info) => {
+                for e in &info.events {
+                    self.log(LogCategory::Events, fmi2OK, e);
+                }
+                self.layer.time = t + h;
+                self.layer.last_successful_time = t + h;
+                if info.terminate {
+                    self.layer.phase = Phase::StepFailed;
+                    self.layer.terminated = true;
+                    self.layer.last_step_status = fmi2Discard;
+                    self.log(
+                        LogCategory::Discard,
+                        fmi2Discard,
+                        &format!("fmi2DoStep: the model requests to terminate at t = {}", t + h),
+                    );
+                    return Ok(fmi2Discard);
+                }
+                self.layer.last_step_status = fmi2OK;
+                Ok(fmi2OK)
+            }
+            Err(StepError::Discard { message, last_successful_time }) => {
+                let reached =
+                    if last_successful_time.is_finite() { last_successful_time.clamp(t, t + h) } else { t };
+                self.layer.time = reached;
+                self.layer.last_successful_time = reached;
+                self.layer.last_step_status = fmi2Discard;
+                self.layer.phase = Phase::StepFailed;
+                self.log(
+                    LogCategory::Discard,
+                    fmi2Discard,
+                    &format!("fmi2DoStep: step from {t} by {h} discarded at t = {reached}: {message}"),
+                );
+                Ok(fmi2Discard)
+            }
+            Err(StepError::Error(e)) => {
+                self.layer.last_step_status =
+                    if e.category == LogCategory::Fatal { fmi2Fatal } else { fmi2Error };
+                Err(e.into())
+            }
+        }
+    }
+
+    pub(crate) fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        if !self.iface.info().capabilities.can_interpolate_inputs {
+            return Err(error("input derivatives are not supported (canInterpolateInputs=false)"));
+        }
+        for (vr, order) in vrs.iter().zip(orders) {
+            let v = self.variable(*vr, VarType::Real)?;
+            if v.causality != Causality::Input || v.variability != Variability::Continuous {
+                return Err(error(format!("\"{}\" is not a continuous Real input", v.name)));
+            }
+            if *order < 1 {
+                return Err(error(format!("derivative order {order} for \"{}\" must be >= 1", v.name)));
+            }
+        }
+        for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
+            self.model.set_real_input_derivative(*vr, *order as u32, *x)?;
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn get_output_derivatives(&self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
+        let max = self.iface.info().capabilities.max_output_derivative_order;
+        if max == 0 {
+            return Err(error("output derivatives are not supported (maxOutputDerivativeOrder=0)"));
+        }
+        for ((vr, order), slot) in vrs.iter().zip(orders).zip(out) {
+            let v = self.variable(*vr, VarType::Real)?;
+            if v.causality != Causality::Output {
+                return Err(error(format!("\"{}\" is not an output", v.name)));
+            }
+            if !(1..=max as i64).contains(&i64::from(*order)) {
+                return Err(error(format!(
+                    "derivative order {order} for \"{}\" is outside 1..={max} (maxOutputDerivativeOrder)",
+                    v.name
+                )));
+            }
+            *slot = self.model.get_real_output_derivative(*vr, *order as u32)?;
+        }
+        Ok(fmi2OK)
+    }
+
+    /// fmi2Get*Status: answers `kind` if function `api` is the one that carries it.
+    #[allow(non_upper_case_globals)]
+    pub(crate) fn status_query(&self, api: Api, kind: fmi2StatusKind) -> Result<StatusAnswer, Failure> {
+        let answer = match kind {
+            fmi2DoStepStatus if api.name == "fmi2GetStatus" => {
+                StatusAnswer::Status(self.layer.last_step_status)
+            }
+            fmi2LastSuccessfulTime if api.name == "fmi2GetRealStatus" => {
+                StatusAnswer::Real(self.layer.last_successful_time)
+            }
+            fmi2Terminated if api.name == "fmi2GetBooleanStatus" => {
+                StatusAnswer::Boolean(self.layer.terminated)
+            }
+            fmi2DoStepStatus | fmi2PendingStatus | fmi2LastSuccessfulTime | fmi2Terminated => {
+                let what = match kind {
+                    fmi2DoStepStatus => "fmi2DoStepStatus is answered by fmi2GetStatus",
+                    fmi2PendingStatus => "fmi2PendingStatus: no asynchronous fmi2DoStep is pending (canRunAsynchronuously=false)",
+                    fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime is answered by fmi2GetRealStatus",
+                    _ => "fmi2Terminated is answered by fmi2GetBooleanStatus",
+                };
+                self.log(LogCategory::Discard, fmi2Discard, &format!("{}: {what}", api.name));
+                StatusAnswer::Unavailable
+            }
+            other => return Err(error(format!("unknown fmi2StatusKind {}", other.0))),
+        };
+        Ok(answer)
+    }
+}
+
+/// Answer of a status query.
+pub(crate) enum StatusAnswer {
+    Status(fmi2Status),
+    Real(f64),
+    Boolean(bool),
+    /// Not available for this kind/type: fmi2Discard, value untouched.
+    Unavailable,
+}

@@ -1,0 +1,59 @@
+//! documentation/index.html of each FMU: the model's own text plus its variable table.
+
+use fmu_model::{Causality, Interface, Value};
+
+fn escape(text: &str) -> String {
+    fmu_model::xml_escape(text)
+}
+
+fn value(v: Option<Value>) -> String {
+    match v {
+        Some(Value::Real(x)) => format!("{x}"),
+        Some(Value::Integer(x)) => format!("{x}"),
+        Some(Value::Boolean(x)) => format!("{x}"),
+        None => String::new(),
+    }
+}
+
+/// The whole page: title, the model's text, then every variable with unit and meaning.
+pub fn page(interface: &Interface, body: &str) -> String {
+    let info = interface.info();
+    let mut html = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{name}</title>\n\
+         <style>body{{font-family:sans-serif;max-width:60em;margin:auto}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #ccc;padding:2px 6px;text-align:left}}code{{white-space:nowrap}}</style></head><body>\n\
+         <h1>{name}</h1>\n<p>{description}</p>\n<p>FMI 2.0 Co-Simulation, GUID <code>{guid}</code>, version {version}.</p>\n{body}\n",
+        name = escape(&info.model_name),
+        description = escape(info.description.as_deref().unwrap_or("")),
+        guid = escape(interface.guid()),
+        version = escape(info.version.as_deref().unwrap_or("")),
+    );
+    html.push_str("<h2>Variables</h2>\n<table><tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>meaning</th></tr>\n");
+    for v in interface.variables() {
+        let causality = match v.causality {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        };
+        html.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{causality}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(&v.name),
+            v.var_type,
+            v.unit.map(|u| u.name).unwrap_or(""),
+            value(v.start),
+            value(v.min),
+            value(v.max),
+            escape(v.description.as_deref().unwrap_or("")),
+        ));
+    }
+    html.push_str("</table>\n</body></html>\n");
+    html
+}
+
+/// MaglevBridge: what the model is, its equations and the project's decisions.
+pub fn maglev_bridge() -> String {
+    include_str!("maglev_bridge.html").to_string()
+}

@@ -1,0 +1,148 @@
+//! Builds the project's FMUs into `target/fmu/`.
+//!
+//! `cargo run --release -p fmu_build` builds MaglevBridge.fmu with the default 8 vehicle slots.
+//! Options: `--slots N` (a build for longer trains, written as MaglevBridge-N.fmu),
+//! `--out DIR`, and `--model-description` to rewrite the committed
+//! `modelDescription/modelDescription.xml` from the variable table.
+//!
+//! For each model the steps are the same: compile its cdylib crate in release mode, generate
+//! the modelDescription.xml from the model's table, write documentation/index.html from the
+//! same table, copy the resources, and zip it all.
+
+mod documentation;
+
+use fmu_model::package::{fmu_files, write_zip};
+use fmu_model::Interface;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+/// One FMU the project ships.
+struct Product {
+    /// Model identifier (the .fmu's and the library's base name).
+    identifier: &'static str,
+    /// Cargo package of its cdylib.
+    package: &'static str,
+    /// Library file cargo writes for the package.
+    library: &'static str,
+    /// Build-time environment variable that fixes the slot count, if the model has slots.
+    slots_variable: Option<&'static str>,
+    /// The interface for a slot count.
+    interface: fn(usize) -> Result<Interface, fmu_model::TableError>,
+    /// Model-specific documentation (HTML body fragment).
+    documentation: fn() -> String,
+    /// Files copied into resources/ (relative to the workspace root).
+    resources: &'static [&'static str],
+}
+
+const PRODUCTS: &[Product] = &[Product {
+    identifier: "MaglevBridge",
+    package: "maglev_bridge_fmu",
+    library: "libmaglev_bridge_fmu.so",
+    slots_variable: Some("MAGLEV_BRIDGE_SLOTS"),
+    interface: maglev_bridge::models::maglev_bridge::interface,
+    documentation: documentation::maglev_bridge,
+    resources: &["data/TAP017-E.AT2", "data/IELC180.AT2", "data/IELC180.DT2", "data/PROVENANCE.md"],
+}];
+
+struct Options {
+    slots: usize,
+    out: PathBuf,
+    model_description: bool,
+}
+
+fn parse(root: &Path) -> Result<Options, String> {
+    let mut options = Options {
+        slots: maglev_bridge::models::maglev_bridge::DEFAULT_SLOTS,
+        out: root.join("target").join("fmu"),
+        model_description: false,
+    };
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        match arg.as_str() {
+            "--slots" => {
+                let value = args.next().ok_or("--slots needs a number")?;
+                options.slots = value.parse().map_err(|_| format!("--slots {value}: not a number"))?;
+                let max = maglev_bridge::models::maglev_bridge::MAX_SLOTS;
+                if !(2..=max).contains(&options.slots) {
+                    return Err(format!("--slots {}: must be in [2, {max}]", options.slots));
+                }
+            }
+            "--out" => options.out = PathBuf::from(args.next().ok_or("--out needs a folder")?),
+            "--model-description" => options.model_description = true,
+            other => {
+                return Err(format!("unknown option {other}; see the doc comment of fmu_build/src/main.rs"))
+            }
+        }
+    }
+    Ok(options)
+}
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu_build lives in the workspace").to_path_buf()
+}
+
+fn target_dir(root: &Path) -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"))
+}
+
+fn build(product: &Product, options: &Options, root: &Path) -> Result<PathBuf, String> {
+    let interface = (product.interface)(options.slots).map_err(|e| format!("{}: {e}", product.identifier))?;
+    if options.model_description && options.slots == maglev_bridge::models::maglev_bridge::DEFAULT_SLOTS {
+        let path = root.join("modelDescription").join("modelDescription.xml");
+        std::fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
+        std::fs::write(&path, interface.model_description_xml()).map_err(|e| e.to_string())?;
+        println!("wrote {}", path.display());
+    }
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut command = Command::new(cargo);
+    command.current_dir(root).args(["build", "--release", "-p", product.package]);
+    if let Some(variable) = product.slots_variable {
+        command.env(variable, options.slots.to_string());
+    }
+    let status = command.status().map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build -p {} failed", product.package));
+    }
+    let library = target_dir(root).join("release").join(product.library);
+    let staging = options.out.join(format!("{}.resources", product.identifier));
+    let _ = std::fs::remove_dir_all(&staging);
+    std::fs::create_dir_all(&staging).map_err(|e| e.to_string())?;
+    for file in product.resources {
+        let source = root.join(file);
+        let name = source.file_name().unwrap();
+        std::fs::copy(&source, staging.join(name)).map_err(|e| format!("{}: {e}", source.display()))?;
+    }
+    let mut files = fmu_files(&interface, Some(&library), Some(&staging)).map_err(|e| e.to_string())?;
+    let html = documentation::page(&interface, &(product.documentation)());
+    files.push(("documentation/index.html".into(), html.into_bytes()));
+    let _ = std::fs::remove_dir_all(&staging);
+    let name = if options.slots == maglev_bridge::models::maglev_bridge::DEFAULT_SLOTS {
+        format!("{}.fmu", product.identifier)
+    } else {
+        format!("{}-{}.fmu", product.identifier, options.slots)
+    };
+    let path = options.out.join(name);
+    write_zip(&path, &files).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
+
+fn main() -> ExitCode {
+    let root = workspace_root();
+    let options = match parse(&root) {
+        Ok(options) => options,
+        Err(message) => {
+            eprintln!("fmu_build: {message}");
+            return ExitCode::from(2);
+        }
+    };
+    for product in PRODUCTS {
+        match build(product, &options, &root) {
+            Ok(path) => println!("wrote {}", path.display()),
+            Err(message) => {
+                eprintln!("fmu_build: {message}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    ExitCode::SUCCESS
+}

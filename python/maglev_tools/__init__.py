@@ -1,0 +1,1 @@
+"""Helpers for scripting MaglevBridge.fmu with fmpy: ground-motion records and inputs."""

@@ -1,0 +1,1008 @@
+//! MaglevBridge: the coupled model as an FMI 2.0 Co-Simulation model.
+//!
+//! This file is the variable table and the adapter between FMI values and the physics; the
+//! table is the one source of truth for modelDescription.xml, value references and checks.
+//! Value references are the positions in the table, so the table's order is the interface.
+//!
+//! - Parameters are the fields of [`Parameters`], in SI; their start values are the default
+//!   scenario (MG-1 at the first resonant speed, entering at 42.5 s, when the Chi-Chi TAP017
+//!   EW record shakes hardest).
+//! - Inputs: the two towers' horizontal displacements, with first-order input derivatives
+//!   (canInterpolateInputs). A derivative holds for the next step only.
+//! - Outputs after each step: per vehicle slot, beam stations, cable, crossing maxima, solver.
+//!   No output depends directly on an input at the same communication point.
+//! - A step that closes a gap or does not converge is discarded (fmi2Discard) at the last
+//!   accepted internal step.
+
+use crate::parameters::{LoadModel, Parameters};
+use crate::simulation::{MassOutput, Simulation, SolverError, STATIONS};
+use crate::{beam::SuspendedBeam, LinearInput};
+use fmu_model::{
+    decode_state, encode_state, si, Capabilities, DefaultExperiment, Experiment, Initial, Model, ModelError,
+    ModelInfo, StepError, StepInfo, UnitDefinition, VarType, Variable,
+};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use std::sync::Arc;
+
+/// Vehicle slots of the standard build: the paper's 4 cars of 2 masses.
+pub const DEFAULT_SLOTS: usize = 8;
+
+/// Largest slot count a build accepts.
+pub const MAX_SLOTS: usize = crate::parameters::MAX_MASSES;
+
+/// Slot count from a build-time setting: a decimal number in [2, MAX_SLOTS], else the default.
+pub const fn parse_slots(setting: Option<&str>) -> usize {
+    let Some(text) = setting else { return DEFAULT_SLOTS };
+    let bytes = text.as_bytes();
+    let mut value = 0usize;
+    let mut i = 0;
+    while i < bytes.len() {
+        let digit = bytes[i];
+        assert!(digit.is_ascii_digit(), "MAGLEV_BRIDGE_SLOTS must be a decimal number");
+        value = value * 10 + (digit - b'0') as usize;
+        assert!(value <= MAX_SLOTS, "MAGLEV_BRIDGE_SLOTS is too large");
+        i += 1;
+    }
+    assert!(value >= 2 && !bytes.is_empty(), "MAGLEV_BRIDGE_SLOTS must be at least 2");
+    value
+}
+
+/// The interface (model info and variable table) of a build with `slots` vehicle slots.
+pub fn interface(slots: usize) -> Result<fmu_model::Interface, fmu_model::TableError> {
+    fmu_model::Interface::new(
+        MaglevBridge::<DEFAULT_SLOTS>::info(),
+        build_table(slots).into_iter().map(|e| e.variable).collect(),
+    )
+}
+
+/// Number of natural frequencies published as calculated parameters.
+pub const PUBLISHED_FREQUENCIES: usize = 6;
+
+/// Entry time of the default scenario (s): the train is on the bridge when the TAP017 EW
+/// record's ground velocity peaks (0.21 m/s at 44.0 s), which drives the wave-passage term.
+pub const SCENARIO_ENTRY_TIME: f64 = 42.5;
+
+/// Version of the serialised state layout; bump it when [`SavedState`] changes.
+const STATE_VERSION: u32 = 1;
+
+/// The default scenario's parameters: MG-1 at v_res,1, wave speed 1000 m/s, wave passage.
+pub fn scenario() -> Parameters {
+    let mut p = Parameters::mg1();
+    p.train.entry_time = SCENARIO_ENTRY_TIME;
+    p
+}
+
+/// Allowed values of a Real parameter, checked on fmi2SetReal.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Range {
+    Positive,
+    NonNegative,
+    Finite,
+    Within(f64, f64),
+}
+
+impl Range {
+    fn contains(self, v: f64) -> bool {
+        match self {
+            Range::Positive => v.is_finite() && v > 0.0,
+            Range::NonNegative => v.is_finite() && v >= 0.0,
+            Range::Finite => v.is_finite(),
+            Range::Within(lo, hi) => v.is_finite() && (lo..=hi).contains(&v),
+        }
+    }
+
+    fn describe(self) -> String {
+        match self {
+            Range::Positive => "(0, inf)".into(),
+            Range::NonNegative => "[0, inf)".into(),
+            Range::Finite => "finite".into(),
+            Range::Within(lo, hi) => format!("[{lo}, {hi}]"),
+        }
+    }
+
+    fn bounds(self) -> (Option<f64>, Option<f64>) {
+        match self {
+            Range::Positive | Range::NonNegative => (Some(0.0), None),
+            Range::Finite => (None, None),
+            Range::Within(lo, hi) => (Some(lo), Some(hi)),
+        }
+    }
+}
+
+type RealField = (fn(&Parameters) -> f64, fn(&mut Parameters, f64));
+type IntegerField = (fn(&Parameters) -> i32, fn(&mut Parameters, i32));
+type BooleanField = (fn(&Parameters) -> bool, fn(&mut Parameters, bool));
+
+/// What a value reference reads or writes.
+#[derive(Clone, Copy, Debug)]
+enum Access {
+    RealParameter(RealField, Range),
+    IntegerParameter(IntegerField, i32, i32),
+    BooleanParameter(BooleanField),
+    Calculated(fn(&Derived) -> f64),
+    Input(usize),
+    Mass(usize, fn(&MassOutput) -> f64),
+    MassRule(usize),
+    Station(usize, fn(&Simulation, usize) -> f64),
+    Real(fn(&Simulation) -> f64),
+    Integer(fn(&Simulation) -> i32),
+}
+
+#[derive(Debug)]
+struct Entry {
+    variable: Variable,
+    access: Access,
+}
+
+/// Quantities computed from the parameters alone.
+#[derive(Clone, Debug, PartialEq)]
+struct Derived {
+    frequencies: Vec<f64>,
+    cable_tension: f64,
+    resonant_speeds: [f64; 2],
+}
+
+impl Derived {
+    fn of(p: &Parameters) -> Self {
+        let beam = SuspendedBeam::new(&p.bridge);
+        let mut frequencies: Vec<f64> = beam.natural_modes().iter().map(|m| m.frequency).collect();
+        frequencies.resize(PUBLISHED_FREQUENCIES.max(frequencies.len()), 0.0);
+        let spacing = p.train.intra_car_spacing + p.train.inter_car_spacing;
+        let resonant_speeds = [frequencies[0] * spacing, frequencies[1] * spacing];
+        Derived { frequencies, cable_tension: beam.dead_tension(), resonant_speeds }
+    }
+}
+
+/// Builds the table for `slots` vehicle slots.
+struct TableBuilder {
+    entries: Vec<Entry>,
+}
+
+impl TableBuilder {
+    fn push(&mut self, variable: Variable, access: Access) {
+        self.entries.push(Entry { variable, access });
+    }
+
+    fn next_vr(&self) -> u32 {
+        self.entries.len() as u32
+    }
+
+    fn real(&mut self, name: &str, unit: UnitDefinition, range: Range, description: &str, field: RealField) {
+        let start = (field.0)(&scenario());
+        let mut v = Variable::parameter(self.next_vr(), name, start).unit(unit).describe(description);
+        let (lo, hi) = range.bounds();
+        if let Some(lo) = lo {
+            v = v.min(lo);
+        }
+        if let Some(hi) = hi {
+            v = v.max(hi);
+        }
+        self.push(v, Access::RealParameter(field, range));
+    }
+
+    fn integer(&mut self, name: &str, min: i32, max: i32, description: &str, field: IntegerField) {
+        let start = (field.0)(&scenario());
+        let v = Variable::parameter(self.next_vr(), name, start).min(min).max(max).describe(description);
+        self.push(v, Access::IntegerParameter(field, min, max));
+    }
+
+    fn boolean(&mut self, name: &str, description: &str, field: BooleanField) {
+        let start = (field.0)(&scenario());
+        let v = Variable::parameter(self.next_vr(), name, start).describe(description);
+        self.push(v, Access::BooleanParameter(field));
+    }
+
+    fn calculated(&mut self, name: &str, unit: UnitDefinition, description: &str, get: fn(&Derived) -> f64) {
+        let v = Variable::calculated_parameter(self.next_vr(), name, VarType::Real)
+            .initial(Initial::Calculated)
+            .unit(unit)
+            .describe(description);
+        self.push(v, Access::Calculated(get));
+    }
+
+    fn output(
+        &mut self,
+        name: &str,
+        var_type: VarType,
+        unit: Option<UnitDefinition>,
+        description: &str,
+        access: Access,
+    ) {
+        let mut v = Variable::output(self.next_vr(), name, var_type)
+            .initial(Initial::Calculated)
+            .depends_on(&[])
+            .describe(description);
+        if let Some(unit) = unit {
+            v = v.unit(unit);
+        }
+        self.push(v, access);
+    }
+}
+
+fn build_table(slots: usize) -> Vec<Entry> {
+    let mut t = TableBuilder { entries: Vec::new() };
+    use Range::*;
+    // Bridge, Table 1.
+    t.real(
+        "bridge.span",
+        si::M,
+        Positive,
+        "Span L between the towers",
+        (|p| p.bridge.span, |p, v| p.bridge.span = v),
+    );
+    t.real(
+        "bridge.bendingStiffness",
+        si::N_M2,
+        Positive,
+        "Flexural rigidity EI of the girder",
+        (|p| p.bridge.bending_stiffness, |p, v| p.bridge.bending_stiffness = v),
+    );
+    t.real(
+        "bridge.massPerLength",
+        si::KG_PER_M,
+        Positive,
+        "Mass m of beam and cable per length (its weight is the cable's dead load)",
+        (|p| p.bridge.mass_per_length, |p, v| p.bridge.mass_per_length = v),
+    );
+    t.real(
+        "bridge.damping",
+        si::N_S_PER_M2,
+        NonNegative,
+        "Viscous damping c per length",
+        (|p| p.bridge.damping, |p, v| p.bridge.damping = v),
+    );
+    t.real(
+        "bridge.cableAxialStiffness",
+        si::N,
+        Positive,
+        "Cable axial stiffness Ec Ac",
+        (|p| p.bridge.cable_axial_stiffness, |p, v| p.bridge.cable_axial_stiffness = v),
+    );
+    t.real(
+        "bridge.cableSag",
+        si::M,
+        Positive,
+        "Cable sag y0 at mid-span (less than the span)",
+        (|p| p.bridge.cable_sag, |p, v| p.bridge.cable_sag = v),
+    );
+    t.boolean(
+        "bridge.cable",
+        "Suspension cable present; false leaves a plain simply supported beam",
+        (|p| p.bridge.cable, |p, v| p.bridge.cable = v),
+    );
+    t.integer(
+        "bridge.modes",
+        1,
+        crate::parameters::MAX_MODES as i32,
+        "Number N of Galerkin sine modes",
+        (|p| p.bridge.modes as i32, |p, v| p.bridge.modes = v as usize),
+    );
+    // Train, Table 2 and section 6.
+    t.integer(
+        "train.cars",
+        1,
+        (slots / 2).max(1) as i32,
+        "Number of cars (cars x massesPerCar <= vehicle slots)",
+        (|p| p.train.cars as i32, |p, v| p.train.cars = v as usize),
+    );
+    t.integer(
+        "train.massesPerCar",
+        1,
+        2,
+        "Lumped masses per car: 2 (the paper) or 1",
+        (|p| p.train.masses_per_car as i32, |p, v| p.train.masses_per_car = v as usize),
+    );
+    t.real(
+        "train.intraCarSpacing",
+        si::M,
+        Positive,
+        "Spacing d1 of the two masses of a car",
+        (|p| p.train.intra_car_spacing, |p, v| p.train.intra_car_spacing = v),
+    );
+    t.real(
+        "train.interCarSpacing",
+        si::M,
+        Positive,
+        "Spacing d2 between the rear mass of a car and the front mass of the next",
+        (|p| p.train.inter_car_spacing, |p, v| p.train.inter_car_spacing = v),
+    );
+    t.real(
+        "train.speed",
+        si::M_PER_S,
+        Positive,
+        "Running speed v",
+        (|p| p.train.speed, |p, v| p.train.speed = v),
+    );
+    t.real(
+        "train.entryTime",
+        si::S,
+        Finite,
+        "Time t_g at which the first mass enters the bridge",
+        (|p| p.train.entry_time, |p, v| p.train.entry_time = v),
+    );
+    t.boolean(
+        "train.movingForces",
+        "Replace the maglev masses by constant moving forces M g (verification)",
+        (
+            |p| p.train.load_model == LoadModel::MovingForce,
+            |p, v| p.train.load_model = if v { LoadModel::MovingForce } else { LoadModel::Maglev },
+        ),
+    );
+    // Vehicle, Table 2.
+    t.real(
+        "vehicle.mass",
+        si::KG,
+        Positive,
+        "Lumped mass M = Mv + mw",
+        (|p| p.vehicle.mass, |p, v| p.vehicle.mass = v),
+    );
+    t.real(
+        "vehicle.nominalGap",
+        si::M,
+        Positive,
+        "Nominal levitation gap h0",
+        (|p| p.vehicle.nominal_gap, |p, v| p.vehicle.nominal_gap = v),
+    );
+    t.real(
+        "vehicle.nominalCurrent",
+        si::A,
+        Positive,
+        "Nominal control current i0",
+        (|p| p.vehicle.nominal_current, |p, v| p.vehicle.nominal_current = v),
+    );
+    t.real(
+        "vehicle.resistance",
+        si::OHM,
+        Positive,
+        "Circuit resistance R0",
+        (|p| p.vehicle.resistance, |p, v| p.vehicle.resistance = v),
+    );
+    t.real(
+        "vehicle.inductanceFactor",
+        si::ONE,
+        Positive,
+        "Factor in Gamma0 = 2 p0 (h0/i0)^2 x factor (1e-3: p0 in kN, INTERPRETATION.md)",
+        (|p| p.vehicle.inductance_factor, |p, v| p.vehicle.inductance_factor = v),
+    );
+    // Controller, eqs 11-34 and Table 3.
+    t.real(
+        "control.lqrStateWeight",
+        si::N_PER_M,
+        Positive,
+        "LQR state weight k_b",
+        (|p| p.control.lqr_state_weight, |p, v| p.control.lqr_state_weight = v),
+    );
+    t.real(
+        "control.lqrControlWeight",
+        si::M_PER_N,
+        Positive,
+        "LQR control weight R",
+        (|p| p.control.lqr_control_weight, |p, v| p.control.lqr_control_weight = v),
+    );
+    t.real(
+        "control.Kp",
+        si::V_M_PER_A,
+        NonNegative,
+        "PID proportional gain",
+        (|p| p.control.kp, |p, v| p.control.kp = v),
+    );
+    t.real(
+        "control.Ki",
+        si::V_M_PER_A_S,
+        NonNegative,
+        "PID integral gain",
+        (|p| p.control.ki, |p, v| p.control.ki = v),
+    );
+    t.real(
+        "control.Kd",
+        si::V_S_M_PER_A,
+        NonNegative,
+        "PID derivative gain",
+        (|p| p.control.kd, |p, v| p.control.kd = v),
+    );
+    t.boolean(
+        "control.constraints",
+        "Constraint rule base (eqs 26-34) active",
+        (|p| p.control.constraints, |p, v| p.control.constraints = v),
+    );
+    t.real(
+        "control.maxAcceleration",
+        si::M_PER_S2,
+        Positive,
+        "Acceleration limit a_max of rules 3 and 4",
+        (|p| p.control.max_acceleration, |p, v| p.control.max_acceleration = v),
+    );
+    t.real(
+        "control.gapBand",
+        si::M,
+        Positive,
+        "Half-width dh of the gap band [h0 - dh, h0 + dh] (less than h0)",
+        (|p| p.control.gap_band, |p, v| p.control.gap_band = v),
+    );
+    t.real(
+        "control.gapBrakingAcceleration",
+        si::M_PER_S2,
+        Positive,
+        "Largest relative deceleration used to stop the gap at a band edge",
+        (|p| p.control.gap_braking_acceleration, |p, v| p.control.gap_braking_acceleration = v),
+    );
+    // Track, section 6.
+    t.boolean(
+        "track.irregularity",
+        "Guide-rail irregularity from the FRA class-6 PSD applied",
+        (|p| p.track.irregularity, |p, v| p.track.irregularity = v),
+    );
+    t.integer(
+        "track.seed",
+        0,
+        i32::MAX,
+        "Seed of the irregularity's random phases",
+        (|p| p.track.seed.min(i32::MAX as u64) as i32, |p, v| p.track.seed = v as u64),
+    );
+    t.real(
+        "track.roughness",
+        si::M2_RAD_PER_M,
+        Positive,
+        "PSD coefficient A_v",
+        (|p| p.track.roughness, |p, v| p.track.roughness = v),
+    );
+    t.real(
+        "track.lowCorner",
+        si::RAD_PER_M,
+        Positive,
+        "PSD corner omega_r",
+        (|p| p.track.low_corner, |p, v| p.track.low_corner = v),
+    );
+    t.real(
+        "track.highCorner",
+        si::RAD_PER_M,
+        Positive,
+        "PSD corner omega_c",
+        (|p| p.track.high_corner, |p, v| p.track.high_corner = v),
+    );
+    t.real(
+        "track.minWavelength",
+        si::M,
+        Positive,
+        "Shortest generated wavelength",
+        (|p| p.track.min_wavelength, |p, v| p.track.min_wavelength = v),
+    );
+    t.real(
+        "track.maxWavelength",
+        si::M,
+        Within(0.0, 1.0e4),
+        "Longest generated wavelength (more than minWavelength)",
+        (|p| p.track.max_wavelength, |p, v| p.track.max_wavelength = v),
+    );
+    // Ground motion, section 6.4.
+    t.real(
+        "ground.waveSpeed",
+        si::M_PER_S,
+        Positive,
+        "Apparent seismic wave speed c along the span",
+        (|p| p.ground.wave_speed, |p, v| p.ground.wave_speed = v),
+    );
+    t.boolean(
+        "ground.rightFromLag",
+        "Right tower = left tower delayed by span / waveSpeed (else its own input)",
+        (|p| p.ground.right_from_lag, |p, v| p.ground.right_from_lag = v),
+    );
+    // Solver, section 5.
+    t.real(
+        "solver.timeStep",
+        si::S,
+        Within(0.0, 1.0),
+        "Internal Newmark time step (positive)",
+        (|p| p.solver.time_step, |p, v| p.solver.time_step = v),
+    );
+    t.real(
+        "solver.tolerance",
+        si::N,
+        Positive,
+        "Tolerance on the RMS unbalanced force of eq. 40",
+        (|p| p.solver.tolerance, |p, v| p.solver.tolerance = v),
+    );
+    t.integer(
+        "solver.maxIterations",
+        1,
+        10_000,
+        "Iteration cap per internal step",
+        (|p| p.solver.max_iterations as i32, |p, v| p.solver.max_iterations = v as usize),
+    );
+    t.real(
+        "solver.newmarkGamma",
+        si::ONE,
+        Within(0.5, 1.0),
+        "Newmark gamma (0.5: average acceleration)",
+        (|p| p.solver.newmark_gamma, |p, v| p.solver.newmark_gamma = v),
+    );
+    t.real(
+        "solver.newmarkBeta",
+        si::ONE,
+        Within(0.25, 1.0),
+        "Newmark beta (0.25: average acceleration; at least gamma / 2)",
+        (|p| p.solver.newmark_beta, |p, v| p.solver.newmark_beta = v),
+    );
+    // Calculated parameters.
+    const FREQUENCY: [fn(&Derived) -> f64; PUBLISHED_FREQUENCIES] = [
+        |d| d.frequencies[0],
+        |d| d.frequencies[1],
+        |d| d.frequencies[2],
+        |d| d.frequencies[3],
+        |d| d.frequencies[4],
+        |d| d.frequencies[5],
+    ];
+    for (j, get) in FREQUENCY.into_iter().enumerate() {
+        let name = format!("bridge.frequency[{}]", j + 1);
+        t.calculated(
+            &name,
+            si::HZ,
+            "Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)",
+            get,
+        );
+    }
+    t.calculated(
+        "bridge.cableTension",
+        si::N,
+        "Dead-load horizontal cable tension T (eq. 2), 0 without cable",
+        |d| d.cable_tension,
+    );
+    t.calculated("train.resonantSpeed[1]", si::M_PER_S, "Resonant speed f1 (d1 + d2)", |d| {
+        d.resonant_speeds[0]
+    });
+    t.calculated("train.resonantSpeed[2]", si::M_PER_S, "Resonant speed f2 (d1 + d2)", |d| {
+        d.resonant_speeds[1]
+    });
+    // Inputs.
+    for (i, side) in ["Left", "Right"].into_iter().enumerate() {
+        let v = Variable::input(t.next_vr(), format!("ground.displacement{side}"), 0.0).unit(si::M).describe(
+            format!(
+                "Horizontal displacement of the {} tower (positive toward the right tower)",
+                side.to_lowercase()
+            ),
+        );
+        t.push(v, Access::Input(i));
+    }
+    // Vehicle slots.
+    type MassRead = (&'static str, UnitDefinition, &'static str, fn(&MassOutput) -> f64);
+    const MASS_OUTPUTS: [MassRead; 10] = [
+        ("gap", si::M, "Levitation gap h = h0 + y - u + r", |m| m.gap),
+        ("acceleration", si::M_PER_S2, "Vertical acceleration", |m| m.acceleration),
+        ("displacement", si::M, "Vertical displacement y (upward)", |m| m.displacement),
+        ("velocity", si::M_PER_S, "Vertical velocity", |m| m.velocity),
+        ("position", si::M, "Position x along the bridge (negative before entry)", |m| m.position),
+        ("levitationForce", si::N, "Levitation force G = K0 (i/h)^2", |m| m.levitation_force),
+        ("actuatorForce", si::N, "Actuator force f = LQR force + constraint force", |m| m.actuator_force),
+        ("controlEffort", si::ONE, "Control effort (G - p0 + f) / p0", |m| m.control_effort),
+        ("current", si::A, "Control current i", |m| m.current),
+        ("voltage", si::V, "Control voltage V", |m| m.voltage),
+    ];
+    for k in 0..slots {
+        for (name, unit, description, read) in MASS_OUTPUTS {
+            let full = format!("vehicle[{}].{name}", k + 1);
+            t.output(&full, VarType::Real, Some(unit), description, Access::Mass(k, read));
+        }
+        t.output(
+            &format!("vehicle[{}].rule", k + 1),
+            VarType::Integer,
+            None,
+            "Active rule of eq. 27 (1 = free)",
+            Access::MassRule(k),
+        );
+    }
+    // Beam.
+    t.output(
+        "bridge.midspanDeflection",
+        VarType::Real,
+        Some(si::M),
+        "Deflection u(L/2) (upward)",
+        Access::Real(|s| s.deflection_at(s.beam().span / 2.0)),
+    );
+    t.output(
+        "bridge.midspanAcceleration",
+        VarType::Real,
+        Some(si::M_PER_S2),
+        "Acceleration at mid-span",
+        Access::Real(|s| s.acceleration_at(s.beam().span / 2.0)),
+    );
+    for j in 0..STATIONS {
+        let x = format!("at x/L = {}/20", j + 1);
+        t.output(
+            &format!("bridge.deflection[{}]", j + 1),
+            VarType::Real,
+            Some(si::M),
+            &format!("Deflection {x}"),
+            Access::Station(j, |s, j| s.station_deflections()[j]),
+        );
+    }
+    for j in 0..STATIONS {
+        let x = format!("at x/L = {}/20", j + 1);
+        t.output(
+            &format!("bridge.acceleration[{}]", j + 1),
+            VarType::Real,
+            Some(si::M_PER_S2),
+            &format!("Acceleration {x}"),
+            Access::Station(j, |s, j| s.station_accelerations()[j]),
+        );
+    }
+    for j in 0..STATIONS {
+        let x = format!("at x/L = {}/20", j + 1);
+        t.output(
+            &format!("bridge.maxAcceleration[{}]", j + 1),
+            VarType::Real,
+            Some(si::M_PER_S2),
+            &format!("Largest |acceleration| {x} over the crossing"),
+            Access::Station(j, |s, j| s.state().maxima.max_beam_acceleration[j]),
+        );
+    }
+    t.output(
+        "bridge.cableTensionIncrement",
+        VarType::Real,
+        Some(si::N),
+        "Cable tension increment Delta T (eq. 5)",
+        Access::Real(|s| s.cable_tension_increment()),
+    );
+    // Crossing maxima, first entry to last exit.
+    t.output(
+        "train.maxAcceleration",
+        VarType::Real,
+        Some(si::M_PER_S2),
+        "Largest |acceleration| of any mass over the crossing",
+        Access::Real(|s| s.state().maxima.max_acceleration),
+    );
+    t.output(
+        "train.minGap",
+        VarType::Real,
+        Some(si::M),
+        "Smallest gap of any mass over the crossing",
+        Access::Real(|s| s.state().maxima.min_gap),
+    );
+    t.output(
+        "train.maxGap",
+        VarType::Real,
+        Some(si::M),
+        "Largest gap of any mass over the crossing",
+        Access::Real(|s| s.state().maxima.max_gap),
+    );
+    t.output(
+        "train.maxControlEffort",
+        VarType::Real,
+        Some(si::ONE),
+        "Largest |G - p0 + f| / p0 over the crossing",
+        Access::Real(|s| s.state().maxima.max_control_effort),
+    );
+    t.output(
+        "train.maxActuatorEffort",
+        VarType::Real,
+        Some(si::ONE),
+        "Largest |f| / p0 over the crossing (Fig. 16 Delta F)",
+        Access::Real(|s| s.state().maxima.max_actuator_effort),
+    );
+    t.output(
+        "train.maxLevitationEffort",
+        VarType::Real,
+        Some(si::ONE),
+        "Largest |G - p0| / p0 over the crossing (Fig. 16 Delta G)",
+        Access::Real(|s| s.state().maxima.max_levitation_effort),
+    );
+    t.output(
+        "train.accelerationExceedances",
+        VarType::Integer,
+        None,
+        "Mass-steps beyond a_max under the rule base (rule 4: the gap wins)",
+        Access::Integer(|s| s.state().exceedances.iter().sum::<u64>().min(i32::MAX as u64) as i32),
+    );
+    t.output(
+        "bridge.maxMidspanAcceleration",
+        VarType::Real,
+        Some(si::M_PER_S2),
+        "Largest |acceleration| at mid-span over the crossing",
+        Access::Real(|s| s.state().maxima.max_beam_acceleration[STATIONS / 2]),
+    );
+    // Solver.
+    t.output(
+        "solver.iterations",
+        VarType::Integer,
+        None,
+        "Iterations of the last internal step",
+        Access::Integer(|s| s.state().report.iterations as i32),
+    );
+    t.output(
+        "solver.maxStepIterations",
+        VarType::Integer,
+        None,
+        "Most iterations of any internal step of the last communication step",
+        Access::Integer(|s| s.state().report.max_iterations as i32),
+    );
+    t.output(
+        "solver.residual",
+        VarType::Real,
+        Some(si::N),
+        "RMS unbalanced force of the last internal step (eq. 40)",
+        Access::Real(|s| s.state().report.residual),
+    );
+    t.entries
+}
+
+/// Everything an FMU state holds: parameters, inputs and the simulation's dynamic state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct SavedState {
+    slots: usize,
+    parameters: Parameters,
+    start_time: f64,
+    inputs: [LinearInput; 2],
+    simulation: Option<crate::simulation::DynamicState>,
+}
+
+/// The FMU model with `SLOTS` vehicle slots.
+#[derive(Clone, Debug)]
+pub struct MaglevBridge<const SLOTS: usize> {
+    table: Arc<Vec<Entry>>,
+    parameters: Parameters,
+    start_time: f64,
+    inputs: [LinearInput; 2],
+    simulation: Option<Simulation>,
+    derived: Option<Derived>,
+}
+
+impl<const SLOTS: usize> MaglevBridge<SLOTS> {
+    /// The running simulation (after initialization).
+    pub fn simulation(&self) -> Option<&Simulation> {
+        self.simulation.as_ref()
+    }
+
+    fn entry(&self, vr: u32) -> Result<&Entry, ModelError> {
+        self.table.get(vr as usize).ok_or_else(|| ModelError::unknown_vr(vr))
+    }
+
+    fn derived(&self) -> Derived {
+        self.derived.clone().unwrap_or_else(|| Derived::of(&self.parameters))
+    }
+
+    /// The simulation, or one built from the current parameters during initialization.
+    fn with_simulation<T>(&self, read: impl Fn(&Simulation) -> T) -> Result<T, ModelError> {
+        match &self.simulation {
+            Some(sim) => Ok(read(sim)),
+            None => {
+                let sim = self.build()?;
+                Ok(read(&sim))
+            }
+        }
+    }
+
+    fn build(&self) -> Result<Simulation, ModelError> {
+        if self.parameters.mass_count() > SLOTS {
+            return Err(ModelError::new(format!(
+                "train.cars x train.massesPerCar = {} masses exceed the {SLOTS} vehicle slots of this build",
+                self.parameters.mass_count()
+            )));
+        }
+        Simulation::starting_at(self.parameters.clone(), self.start_time)
+            .map_err(|e| ModelError::new(e.to_string()))
+    }
+
+    fn parameter_change(&mut self) -> Result<&mut Parameters, ModelError> {
+        if self.simulation.is_some() {
+            return Err(ModelError::new("parameters are fixed after initialization"));
+        }
+        self.derived = None;
+        Ok(&mut self.parameters)
+    }
+}
+
+impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
+    fn info() -> ModelInfo {
+        let mut info = ModelInfo::new("MaglevBridge", "MaglevBridge");
+        info.description = Some(
+            "EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension \
+             bridge shaken by horizontal ground motion (Yau's model; see documentation/index.html)"
+                .into(),
+        );
+        info.version = Some(env!("CARGO_PKG_VERSION").into());
+        info.author = Some("maglev-bridge developers".into());
+        info.license = Some("MIT OR Apache-2.0".into());
+        info.generation_tool = concat!("maglev_bridge ", env!("CARGO_PKG_VERSION")).into();
+        let p = scenario();
+        let crossing = (p.mass_offset(p.mass_count() - 1) + p.bridge.span) / p.train.speed;
+        info.default_experiment = Some(DefaultExperiment {
+            start: Some(0.0),
+            stop: Some(((p.train.entry_time + crossing + 1.0) * 10.0).ceil() / 10.0),
+            step: Some(p.solver.time_step),
+            tolerance: None,
+        });
+        info.capabilities = Capabilities {
+            can_handle_variable_communication_step_size: true,
+            can_interpolate_inputs: true,
+            max_output_derivative_order: 0,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            ..Capabilities::default()
+        };
+        info
+    }
+
+    fn variables() -> Vec<Variable> {
+        build_table(SLOTS).into_iter().map(|e| e.variable).collect()
+    }
+
+    fn instantiate(_resource_dir: Option<&Path>) -> Result<Self, ModelError> {
+        Ok(MaglevBridge {
+            table: Arc::new(build_table(SLOTS)),
+            parameters: scenario(),
+            start_time: 0.0,
+            inputs: [LinearInput::default(); 2],
+            simulation: None,
+            derived: None,
+        })
+    }
+
+    fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
+        match self.entry(vr)?.access {
+            Access::RealParameter((get, _), _) => Ok(get(&self.parameters)),
+            Access::Calculated(get) => Ok(get(&self.derived())),
+            Access::Input(i) => Ok(self.inputs[i].value),
+            Access::Mass(k, read) => {
+                self.with_simulation(|s| if k < s.mass_count() { read(&s.mass(k)) } else { 0.0 })
+            }
+            Access::Station(j, read) => self.with_simulation(|s| read(s, j)),
+            Access::Real(read) => self.with_simulation(read),
+            _ => Err(ModelError::new(format!("value reference {vr} is not a Real"))),
+        }
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        let entry = self.entry(vr)?;
+        match entry.access {
+            Access::RealParameter((_, set), range) => {
+                if !range.contains(value) {
+                    return Err(ModelError::new(format!(
+                        "{} = {value} is outside the allowed range {}",
+                        entry.variable.name,
+                        range.describe()
+                    )));
+                }
+                set(self.parameter_change()?, value);
+                Ok(())
+            }
+            Access::Input(i) => {
+                if !value.is_finite() {
+                    return Err(ModelError::new(format!("{} = {value} is not finite", entry.variable.name)));
+                }
+                self.inputs[i].value = value;
+                Ok(())
+            }
+            _ => Err(ModelError::new(format!("{} cannot be set", entry.variable.name))),
+        }
+    }
+
+    fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
+        match self.entry(vr)?.access {
+            Access::IntegerParameter((get, _), _, _) => Ok(get(&self.parameters)),
+            Access::MassRule(k) => {
+                self.with_simulation(|s| if k < s.mass_count() { s.mass(k).rule as i32 } else { 0 })
+            }
+            Access::Integer(read) => self.with_simulation(read),
+            _ => Err(ModelError::new(format!("value reference {vr} is not an Integer"))),
+        }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
+        let entry = self.entry(vr)?;
+        match entry.access {
+            Access::IntegerParameter((_, set), min, max) => {
+                if !(min..=max).contains(&value) {
+                    return Err(ModelError::new(format!(
+                        "{} = {value} is outside the allowed range [{min}, {max}]",
+                        entry.variable.name
+                    )));
+                }
+                set(self.parameter_change()?, value);
+                Ok(())
+            }
+            _ => Err(ModelError::new(format!("{} cannot be set", entry.variable.name))),
+        }
+    }
+
+    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
+        match self.entry(vr)?.access {
+            Access::BooleanParameter((get, _)) => Ok(get(&self.parameters)),
+            _ => Err(ModelError::new(format!("value reference {vr} is not a Boolean"))),
+        }
+    }
+
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
+        let entry = self.entry(vr)?;
+        match entry.access {
+            Access::BooleanParameter((_, set)) => {
+                set(self.parameter_change()?, value);
+                Ok(())
+            }
+            _ => Err(ModelError::new(format!("{} cannot be set", entry.variable.name))),
+        }
+    }
+
+    fn set_real_input_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
+        let entry = self.entry(vr)?;
+        let Access::Input(i) = entry.access else {
+            return Err(ModelError::new(format!("{} is not an input", entry.variable.name)));
+        };
+        if order != 1 {
+            return Err(ModelError::new(format!(
+                "input derivatives of order {order} are not supported (only 1)"
+            )));
+        }
+        if !value.is_finite() {
+            return Err(ModelError::new(format!(
+                "derivative of {} = {value} is not finite",
+                entry.variable.name
+            )));
+        }
+        self.inputs[i].rate = value;
+        Ok(())
+    }
+
+    fn enter_initialization(&mut self, experiment: &Experiment) -> Result<(), ModelError> {
+        if !experiment.start_time.is_finite() {
+            return Err(ModelError::new(format!("start time {} is not finite", experiment.start_time)));
+        }
+        self.start_time = experiment.start_time;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        let sim = self.build()?;
+        self.derived = Some(Derived::of(&self.parameters));
+        self.simulation = Some(sim);
+        Ok(())
+    }
+
+    fn do_step(&mut self, _current_time: f64, step: f64) -> Result<StepInfo, StepError> {
+        let sim = self.simulation.as_mut().ok_or_else(|| ModelError::new("the model is not initialized"))?;
+        let [left, right] = self.inputs;
+        // An input derivative holds for one step; the next step must set it again.
+        self.inputs[0].rate = 0.0;
+        self.inputs[1].rate = 0.0;
+        match sim.advance(step, left, right) {
+            Ok(_) => Ok(StepInfo::default()),
+            Err(SolverError::InvalidInput(message)) => Err(StepError::Error(ModelError::new(message))),
+            Err(error) => {
+                Err(StepError::Discard { message: error.to_string(), last_successful_time: sim.time() })
+            }
+        }
+    }
+
+    fn state_bytes(&self) -> Result<Vec<u8>, ModelError> {
+        let saved = SavedState {
+            slots: SLOTS,
+            parameters: self.parameters.clone(),
+            start_time: self.start_time,
+            inputs: self.inputs,
+            simulation: self.simulation.as_ref().map(|s| s.state().clone()),
+        };
+        encode_state(STATE_VERSION, &saved)
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let saved: SavedState = decode_state(STATE_VERSION, bytes)?;
+        if saved.slots != SLOTS {
+            return Err(ModelError::new(format!(
+                "state of a {}-slot build, this build has {SLOTS}",
+                saved.slots
+            )));
+        }
+        let simulation = match saved.simulation {
+            Some(state) => Some(
+                Simulation::restore(crate::Snapshot { parameters: saved.parameters.clone(), state })
+                    .map_err(|e| ModelError::new(format!("inconsistent state: {e}")))?,
+            ),
+            None => None,
+        };
+        self.derived = simulation.as_ref().map(|_| Derived::of(&saved.parameters));
+        self.parameters = saved.parameters;
+        self.start_time = saved.start_time;
+        self.inputs = saved.inputs;
+        self.simulation = simulation;
+        Ok(())
+    }
+}
