@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{0d07298d-3b55-8035-80f8-7f2557a3498c}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{807c72a0-055a-8169-a65c-2be59beac132}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MaglevBridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -190,7 +190,7 @@
     </ScalarVariable>
     <!-- Index 29 -->
     <ScalarVariable name="control.gapBrakingAcceleration" valueReference="28" description="Largest relative deceleration used to stop the gap at a band edge" causality="parameter" variability="fixed">
-      <Real unit="m/s2" min="0.0" start="2.5"/>
+      <Real unit="m/s2" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- Index 30 -->
     <ScalarVariable name="track.irregularity" valueReference="29" description="Guide-rail irregularity from the FRA class-6 PSD applied" causality="parameter" variability="fixed">

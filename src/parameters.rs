@@ -229,7 +229,7 @@ impl Parameters {
                 constraints: false,
                 max_acceleration: 0.5,
                 gap_band: 0.02,
-                gap_braking_acceleration: 2.5,
+                gap_braking_acceleration: 1.0,
             },
             track: TrackParameters {
                 irregularity: false,

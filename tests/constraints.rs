@@ -85,6 +85,8 @@ fn acceleration_rule_alone_caps_the_acceleration() {
     let mut p = Parameters::mg1();
     p.control.constraints = true;
     p.control.max_acceleration = 0.1;
+    // A wide band keeps the gap rule out of it: rule 3 alone.
+    p.control.gap_band = 0.06;
     let free = crossing(&Parameters::mg1(), &still, 0.0).unwrap();
     let capped = crossing(&p, &still, 0.0).unwrap();
     let (a_free, a_capped) = (free.state().maxima.max_acceleration, capped.state().maxima.max_acceleration);

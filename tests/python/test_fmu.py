@@ -4,6 +4,7 @@ import shutil
 import subprocess
 
 import numpy as np
+import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 
@@ -64,7 +65,10 @@ def _slave(fmu, md, unzipped, name, speed):
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
                       instanceName=name)
     slave.instantiate()
-    slave.setReal([vrs["train.speed"], vrs["train.entryTime"]], [speed, 0.2])
+    # Entry between internal steps: runs on different communication grids then see the first
+    # mass enter at the same internal step (an entry exactly on a step boundary is decided by
+    # rounding, and entering a deflected span changes the gap rate by v du/dx at once).
+    slave.setReal([vrs["train.speed"], vrs["train.entryTime"]], [speed, 0.2023])
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.exitInitializationMode()
@@ -96,5 +100,67 @@ def test_two_instances_in_one_process_equal_one(fmu):
         for slave in (first, second):
             slave.terminate()
             slave.freeInstance()
+    finally:
+        shutil.rmtree(unzipped, ignore_errors=True)
+
+
+def test_input_derivatives_interpolate_within_a_step(fmu):
+    """canInterpolateInputs: a value and a first derivative per 0.02 s step reproduce the run
+    fed the same ramp at every 0.005 s internal step."""
+    md = read_model_description(fmu)
+    unzipped = extract(fmu)
+    try:
+        rate = 0.02  # m/s: a tower separating steadily (wave passage makes the right one lag)
+        coarse, vrs = _slave(fmu, md, unzipped, "coarse", 60.0)
+        fine, _ = _slave(fmu, md, unzipped, "fine", 60.0)
+        plain, _ = _slave(fmu, md, unzipped, "plain", 60.0)
+        left = vrs["ground.displacementLeft"]
+        out = [vrs["vehicle[1].acceleration"], vrs["bridge.acceleration[10]"], vrs["bridge.cableTensionIncrement"]]
+        for i in range(100):
+            t = i * 0.02
+            coarse.setReal([left], [rate * t])
+            coarse.setRealInputDerivatives([left], [1], [rate])
+            coarse.doStep(currentCommunicationPoint=t, communicationStepSize=0.02)
+            plain.setReal([left], [rate * t])
+            plain.doStep(currentCommunicationPoint=t, communicationStepSize=0.02)
+            for j in range(4):
+                tf = t + j * 0.005
+                fine.setReal([left], [rate * tf])
+                fine.setRealInputDerivatives([left], [1], [rate])
+                fine.doStep(currentCommunicationPoint=tf, communicationStepSize=0.005)
+        a, b, c = (np.array(s.getReal(out)) for s in (coarse, fine, plain))
+        assert np.allclose(a, b, rtol=1e-9, atol=1e-12), (a, b)
+        assert not np.allclose(a, c, rtol=1e-6), "the derivative had no effect"
+        for s in (coarse, fine, plain):
+            s.terminate()
+            s.freeInstance()
+    finally:
+        shutil.rmtree(unzipped, ignore_errors=True)
+
+
+def test_a_closed_gap_discards_the_step_and_keeps_the_last_good_state(fmu):
+    import ctypes
+
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime
+
+    md = read_model_description(fmu)
+    unzipped = extract(fmu)
+    try:
+        slave, vrs = _slave(fmu, md, unzipped, "jolt", 60.0)
+        left = vrs["ground.displacementLeft"]
+        slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.5)
+        # A violent tower separation (40 m/s) slams the deck into the magnets.
+        slave.setRealInputDerivatives([left], [1], [40.0])
+        with pytest.raises(FMICallException) as failure:
+            slave.doStep(currentCommunicationPoint=0.5, communicationStepSize=1.0)
+        assert failure.value.status == fmi2Discard
+        reached = ctypes.c_double()
+        slave.fmi2GetRealStatus(slave.component, fmi2LastSuccessfulTime, ctypes.byref(reached))
+        assert 0.5 <= reached.value < 1.5
+        gaps = slave.getReal([vrs[f"vehicle[{k}].gap"] for k in range(1, 9)])
+        assert all(np.isfinite(gaps)) and min(gaps) > 0
+        slave.terminate()
+        slave.freeInstance()
     finally:
         shutil.rmtree(unzipped, ignore_errors=True)
