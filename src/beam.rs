@@ -173,6 +173,19 @@ pub(crate) fn mode_shapes(theta: f64, wavenumbers: &[f64], sines: &mut [f64], sl
 }
 
 /// Dot product of two equal-length slices.
+///
+/// Four independent partial sums let the compiler use SIMD: a plain fold is one dependent
+/// chain of additions. This is the inner loop of the coupling (mass x mode products).
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut partial = [0.0; 4];
+    let (a_blocks, b_blocks) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = a_blocks.remainder().iter().zip(b_blocks.remainder()).map(|(x, y)| x * y).sum();
+    for (x, y) in a_blocks.zip(b_blocks) {
+        for i in 0..4 {
+            partial[i] += x[i] * y[i];
+        }
+    }
+    (partial[0] + partial[1]) + (partial[2] + partial[3]) + tail
 }

@@ -3,7 +3,8 @@
 //!
 //! Each internal step from t to t + dt:
 //! 1. **Predictor**: Newmark predictors of every coordinate; the mass forces on the beam start
-//!    from their values at t.
+//!    from their values at t extrapolated with their rate at t (exact from the state), which
+//!    brings most steps to convergence in two passes.
 //! 2. **Corrector**, repeated: the beam's Newmark equations are solved exactly for the current
 //!    mass forces (diagonal plus the rank-one cable term, by Sherman-Morrison: O(N)); then every
 //!    mass takes one Newton step of its two nonlinear rows (eqs 24-25) against the new beam
@@ -196,6 +197,8 @@ struct Workspace {
     inverse: Vec<f64>,
     cable_solve: Vec<f64>,
     base_rhs: Vec<f64>,
+    rhs: Vec<f64>,
+    predicted_motion: Vec<(f64, f64)>,
     q: Vec<f64>,
     qd: Vec<f64>,
     qdd: Vec<f64>,
@@ -302,6 +305,8 @@ impl Simulation {
             inverse: vec![0.0; n],
             cable_solve: vec![0.0; n],
             base_rhs: vec![0.0; n],
+            rhs: vec![0.0; n],
+            predicted_motion: vec![(0.0, 0.0); k],
             q: vec![0.0; n],
             qd: vec![0.0; n],
             qdd: vec![0.0; n],
@@ -480,7 +485,15 @@ impl Simulation {
                 velocity: s.error_rate + h * (1.0 - gamma) * s.error_acceleration,
             };
             self.work.predictors[k] = (mass, error);
-            self.work.forces[k] = self.beam_load(s);
+            // Predictor of the load: its value at t plus h times its rate, which the state gives.
+            self.work.forces[k] = self.beam_load(s) + h * self.beam_load_rate(s);
+        }
+        for k in 0..k_count {
+            let w = &mut self.work;
+            if w.on_bridge[k] {
+                let sines = &w.sines[k * n..(k + 1) * n];
+                w.predicted_motion[k] = (dot(sines, &w.q_pred), dot(sines, &w.v_pred));
+            }
         }
         self.work.next_masses.clone_from(&self.state.masses);
         let limits = self.parameters.control.constraints.then_some(ConstraintLimits {
@@ -498,17 +511,18 @@ impl Simulation {
             // Corrector, beam: exact solve of (D + C b b^T) q = rhs for the current mass forces.
             {
                 let w = &mut self.work;
-                for i in 0..n {
-                    w.q[i] = w.base_rhs[i];
-                }
-                for k in 0..k_count {
-                    if w.on_bridge[k] {
-                        let load = scale * w.forces[k];
-                        for (qi, s) in w.q.iter_mut().zip(&w.sines[k * n..(k + 1) * n]) {
-                            *qi -= load * s;
+                if iterations == 1 {
+                    w.rhs.copy_from_slice(&w.base_rhs);
+                    for k in 0..k_count {
+                        if w.on_bridge[k] {
+                            let load = scale * w.forces[k];
+                            for (r, s) in w.rhs.iter_mut().zip(&w.sines[k * n..(k + 1) * n]) {
+                                *r -= load * s;
+                            }
                         }
                     }
                 }
+                w.q.copy_from_slice(&w.rhs);
                 for i in 0..n {
                     w.q[i] *= w.inverse[i];
                 }
@@ -523,7 +537,7 @@ impl Simulation {
             let mut unbalanced_squared = 0.0;
             self.work.unbalanced.iter_mut().for_each(|u| *u = 0.0);
             for k in 0..k_count {
-                let guideway = self.guideway_from_work(k);
+                let guideway = self.guideway_from_work(k, factors.velocity / factors.displacement);
                 let (mass_predictor, error_predictor) = self.work.predictors[k];
                 if self.parameters.train.load_model == LoadModel::Maglev {
                     let s = &mut self.work.next_masses[k];
@@ -552,6 +566,11 @@ impl Simulation {
             unbalanced_squared += self.work.unbalanced.iter().map(|u| u * u).sum::<f64>();
             residual = unbalanced_squared.sqrt();
             relaxation = self.work.relax_forces(iterations, relaxation);
+            // The loads moved by relaxation x change: so does the right side (no pass over masses).
+            let w = &mut self.work;
+            for (r, u) in w.rhs.iter_mut().zip(&w.unbalanced) {
+                *r -= scale * relaxation * u;
+            }
             if !residual.is_finite() {
                 return Err(SolverError::NonFinite { time: t1 });
             }
@@ -632,8 +651,22 @@ impl Simulation {
         GuidewayMotion { height: u - rail, rate: u_t + v * u_x - v * rail_slope }
     }
 
-    fn guideway_from_work(&self, k: usize) -> GuidewayMotion {
-        self.guideway_motion(k, &self.work.q, &self.work.qd)
+    /// Guideway motion under mass k for the current beam iterate. The beam velocity at the mass
+    /// follows from Newmark's relation, S.v = S.v_pred + gamma/(beta dt) (S.q - S.q_pred), with
+    /// both predictor products taken once per step: two passes over the modes, not three.
+    fn guideway_from_work(&self, k: usize, velocity_factor: f64) -> GuidewayMotion {
+        let n = self.beam.modes();
+        let w = &self.work;
+        let v = self.parameters.train.speed;
+        let (rail, rail_slope) = w.rails[k];
+        let (u, u_x, u_t) = if w.on_bridge[k] {
+            let u = dot(&w.sines[k * n..(k + 1) * n], &w.q);
+            let (u_pred, v_pred) = w.predicted_motion[k];
+            (u, dot(&w.slopes[k * n..(k + 1) * n], &w.q), v_pred + velocity_factor * (u - u_pred))
+        } else {
+            (0.0, 0.0, 0.0)
+        };
+        GuidewayMotion { height: u - rail, rate: u_t + v * u_x - v * rail_slope }
     }
 
     /// Force of mass k on the beam, G + f (N); the constant weight for a moving force.
@@ -641,6 +674,19 @@ impl Simulation {
         match self.parameters.train.load_model {
             LoadModel::Maglev => self.unit.levitation_force(s) + self.unit.actuator_force(s),
             LoadModel::MovingForce => self.unit.weight,
+        }
+    }
+
+    /// Time derivative of `beam_load` from the state (the constraint force's rate unknown: 0).
+    fn beam_load_rate(&self, s: &MassState) -> f64 {
+        match self.parameters.train.load_model {
+            LoadModel::Maglev => {
+                let u = &self.unit;
+                -2.0 * u.coupling * (u.nominal_ratio - s.error) * s.error_rate
+                    - u.lqr_stiffness * s.velocity
+                    - u.lqr_damping * s.acceleration
+            }
+            LoadModel::MovingForce => 0.0,
         }
     }
 
