@@ -172,6 +172,28 @@ pub(crate) fn mode_shapes(theta: f64, wavenumbers: &[f64], sines: &mut [f64], sl
     }
 }
 
+/// The two dot products a.x and b.x in one pass over x (four partial sums each, for SIMD).
+pub(crate) fn dot_pair(a: &[f64], b: &[f64], x: &[f64]) -> (f64, f64) {
+    let n = a.len().min(b.len()).min(x.len());
+    let (a, b, x) = (&a[..n], &b[..n], &x[..n]);
+    let (mut pa, mut pb) = ([0.0; 4], [0.0; 4]);
+    let blocks = n / 4 * 4;
+    for ((ca, cb), cx) in
+        a[..blocks].chunks_exact(4).zip(b[..blocks].chunks_exact(4)).zip(x[..blocks].chunks_exact(4))
+    {
+        for i in 0..4 {
+            pa[i] += ca[i] * cx[i];
+            pb[i] += cb[i] * cx[i];
+        }
+    }
+    let (mut ta, mut tb) = (0.0, 0.0);
+    for i in blocks..n {
+        ta += a[i] * x[i];
+        tb += b[i] * x[i];
+    }
+    ((pa[0] + pa[1]) + (pa[2] + pa[3]) + ta, (pb[0] + pb[1]) + (pb[2] + pb[3]) + tb)
+}
+
 /// Dot product of two equal-length slices.
 ///
 /// Four independent partial sums let the compiler use SIMD: a plain fold is one dependent

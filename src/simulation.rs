@@ -18,7 +18,7 @@
 //! step when it is not a multiple, so any interval is reached exactly. A failed step leaves the
 //! state at the end of the last accepted step.
 
-use crate::beam::{dot, mode_shapes, SuspendedBeam};
+use crate::beam::{dot, dot_pair, mode_shapes, SuspendedBeam};
 use crate::controller::{ConstraintLimits, GapForecast, Rule};
 use crate::ground_motion::{GroundMotion, LinearInput};
 use crate::irregularity::RailProfile;
@@ -491,8 +491,7 @@ impl Simulation {
         for k in 0..k_count {
             let w = &mut self.work;
             if w.on_bridge[k] {
-                let sines = &w.sines[k * n..(k + 1) * n];
-                w.predicted_motion[k] = (dot(sines, &w.q_pred), dot(sines, &w.v_pred));
+                w.predicted_motion[k] = dot_pair(&w.q_pred, &w.v_pred, &w.sines[k * n..(k + 1) * n]);
             }
         }
         self.work.next_masses.clone_from(&self.state.masses);
@@ -660,9 +659,9 @@ impl Simulation {
         let v = self.parameters.train.speed;
         let (rail, rail_slope) = w.rails[k];
         let (u, u_x, u_t) = if w.on_bridge[k] {
-            let u = dot(&w.sines[k * n..(k + 1) * n], &w.q);
+            let (u, u_x) = dot_pair(&w.sines[k * n..(k + 1) * n], &w.slopes[k * n..(k + 1) * n], &w.q);
             let (u_pred, v_pred) = w.predicted_motion[k];
-            (u, dot(&w.slopes[k * n..(k + 1) * n], &w.q), v_pred + velocity_factor * (u - u_pred))
+            (u, u_x, v_pred + velocity_factor * (u - u_pred))
         } else {
             (0.0, 0.0, 0.0)
         };

@@ -1,0 +1,227 @@
+"""Writes OUT/REPORT.md from the studies' summary.json files: every number the paper states
+beside the FMU's, and where and why they differ. Usage: python examples/studies/report.py --out DIR"""
+
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from maglev_tools import paper  # noqa: E402
+
+G = 9.81
+
+
+def load(out, name):
+    path = os.path.join(out, name, "summary.json")
+    if not os.path.exists(path):
+        return None
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def f(x, digits=3):
+    if x is None:
+        return "-"
+    if isinstance(x, str):
+        return x
+    return f"{x:.{digits}g}"
+
+
+def table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines) + "\n"
+
+
+def beam_words(t, v1):
+    quake = t["MG-1"]["seismic c=1000"]
+    at_v1, peak = quake[f"beam_peak_at_{v1:.1f}"], quake["peak_beam_acceleration"]
+    words = (f"The beam's largest acceleration at v_res1 is {at_v1:.2f} m/s^2 "
+             f"({'above' if at_v1 > 0.5 * G else 'below'} the paper's 'slightly greater than 0.5 g' = 4.9 m/s^2), "
+             f"and {peak:.2f} m/s^2 over the whole sweep at c = 1000 m/s.")
+    return words
+
+
+def write_report(out):
+    s = {name: load(out, name) for name in ("tables", "tr06", "ziegler_nichols", "speed_sweep", "seismic", "constraints")}
+    any_summary = next((v for v in s.values() if v), {})
+    quick = any(v and v.get("quick") for v in s.values())
+    md = ["# Yau's paper regenerated from MaglevBridge.fmu\n",
+          f"Every number below comes from `MaglevBridge.fmu` (GUID `{any_summary.get('fmu_guid', '?')}`) run through "
+          "fmpy by the scripts of `examples/studies/`; the CSV files beside each figure carry their provenance in "
+          "their `#` header. The paper's values are those its text and tables state (its figures are not "
+          "available as data, so curve shapes are compared in words)."
+          + (" **This is a --quick run (a few speeds only).**" if quick else "") + "\n"]
+
+    t = s["tables"]
+    if t:
+        fr, v = t["frequencies_Hz"], t["resonant_speeds_kmh"]
+        md.append("## Tables 1 and 2: frequencies, mode types, resonant speeds\n")
+        md.append(table(["quantity", "paper", "FMU", "difference"], [
+            ["f1 (Hz), mode type", f"{paper.TABLE1['f1 (Hz)']}, antisymmetric", f"{fr[0]:.4f}, {t['mode_types'][0]}",
+             f"{100 * (fr[0] / 2.42 - 1):+.2f}%"],
+            ["f2 (Hz), mode type", f"{paper.TABLE1['f2 (Hz)']}, symmetric", f"{fr[1]:.4f}, {t['mode_types'][1]}",
+             f"{100 * (fr[1] / 2.72 - 1):+.2f}%"],
+            ["f3..f6 (Hz)", "-", ", ".join(f"{x:.3f} ({k[:4]})" for x, k in zip(fr[2:], t["mode_types"][2:])), ""],
+            ["EcAc/Le (kN/m)", "1.82e5", f"{t['EcAc_over_Le_kN_m']:.4g}", f"{100 * (t['EcAc_over_Le_kN_m'] / 1.82e5 - 1):+.2f}%"],
+            ["v_res1 (km/h)", "218", f"{v[0]:.1f}", f"{100 * (v[0] / 218 - 1):+.2f}%"],
+            ["v_res2 (km/h)", "245", f"{v[1]:.1f}", f"{100 * (v[1] / 245 - 1):+.2f}%"],
+        ]))
+        md.append("\nThe frequencies agree to the paper's rounding (the paper rounds to two decimals and "
+                  "computes v = f d from the rounded values). The mode types are read off the FMU's own "
+                  "free vibration (symmetric/antisymmetric station combinations); the antisymmetric ones "
+                  "equal the closed form without cable term exactly, as eq. (36) predicts.\n")
+
+    t = s["tr06"]
+    if t:
+        md.append("## Section 6.1: TR06 verification (Figs 5-6)\n")
+        md.append(table(["quantity", "paper", "FMU"], [
+            ["first girder frequency (Hz)", "-", f(t["first natural frequency (Hz)"], 4)],
+            ["peak mid-span deflection (mm)", "curve only (Fig. 5)", f(t["max |mid-span deflection|, masses (mm)"], 4)],
+            ["same, moving forces / quasi-static (mm)", "-",
+             f"{f(t['max |mid-span deflection|, moving forces (mm)'], 4)} / {f(t['max |mid-span deflection|, quasi-static (mm)'], 4)}"],
+            ["peak first-mass acceleration (m/s^2)", "curve only (Fig. 6)", f(t["max |first-mass acceleration| (m/s^2)"], 3)],
+            ["change with dt 0.001 s: deflection / acceleration (%)", "-",
+             f"{f(t['deflection change dt 0.005 -> 0.001 s (% of peak)'], 2)} / "
+             f"{f(t['first-mass acceleration change dt 0.005 -> 0.001 s (% of peak)'], 2)}"],
+        ]))
+        md.append("\nThe paper shows Figs 5-6 against its references [9, 10] without stating numbers, so "
+                  "the FMU is checked internally: at 400 km/h the passage frequency v/d (37 Hz) lies far above "
+                  "the girder's 6.5 Hz, so the 8 masses 3 m apart act on it like one distributed load; the "
+                  "crossing takes about 3 girder periods, so the deflection follows the quasi-static one with a "
+                  "small lag, a peak close to it (dynamic amplification "
+                  f"{f(t['dynamic amplification (masses / quasi-static)'], 4)}), and the maglev masses load the "
+                  "girder almost like constant forces. EI is 2.456e10 N m^2 (INTERPRETATION.md: the printed "
+                  "24.56e9 kN m^2 would give about 200 Hz).\n")
+
+    t = s["ziegler_nichols"]
+    if t:
+        md.append("## Section 6.2: Ziegler-Nichols (Figs 7-9, Table 3)\n")
+        rows = [["paper (MG-1/MG-2)", "1.2", "0.31", "0.72", "4.65", "0.047"]]
+        for name, c in t["critical"].items():
+            g = t["derived_gains"].get(name, {})
+            rows.append([f"{name}, FMU sweep", f(c["K_cr"], 4), f(c["T_cr"], 3), f(g.get("control.Kp"), 3),
+                         f(g.get("control.Ki"), 3), f(g.get("control.Kd"), 3)])
+            rows.append([f"{name}, linearised", f(c["K_cr_linearised"], 4), f(c["T_cr_linearised"], 3), "", "", ""])
+        md.append(table(["source", "K_cr", "T_cr (s)", "Kp", "Ki", "Kd"], rows))
+        dav = t.get("derived_av_max", {})
+        t3 = t.get("table3_av_max", {})
+        md.append("\nThe model as written does not give the paper's K_cr = 1.2, T_cr = 0.31 s. With Ki = Kd = 0 "
+                  "the loop of eqs. (20) and (23) is the cubic (M s^2 + rho2 s + rho1)(Gamma0 s + Kp + R0 h0) + "
+                  "2 p0 R0 = 0: the magnet adds a stiffness 2 p0 R0 / (Kp + R0 h0) that *falls* as Kp rises, so the "
+                  "loop loses stability as Kp is *lowered* - the opposite of the Ziegler-Nichols premise. The FMU's "
+                  "sweep finds the boundary where the closed form puts it (within 1%), and the oscillation period "
+                  "there is the heave of the mass on that magnetic stiffness (0.6-0.75 s), not 0.31 s. "
+                  "Ziegler-Nichols' Kp = 0.6 K_cr then lies on the unstable side: with the derived gains the "
+                  "crossing at 245 km/h " + ", ".join(f"{n}: {st} (a_v,max {a:.2f} m/s^2)" for n, (a, st) in dav.items())
+                  + ", against " + ", ".join(f"{n}: {a:.3f} m/s^2" for n, a in t3.items()) + " with Table 3's gains, "
+                  "which the studies therefore keep (INTERPRETATION.md). Fig. 9: the mid-span accelerations under "
+                  f"MG-1 and MG-2 differ by {100 * t['fig9_relative_difference_MG1_MG2']:.1f}% of their peak, "
+                  "'identical' as the paper says. The paper's MG-1 and MG-2 periods are 'almost identical'; here "
+                  "they differ because Gamma0 scales with h0^2.\n")
+
+    t = s["speed_sweep"]
+    if t:
+        md.append("## Section 6.3: a_v,max against speed (Fig. 10) and a_b,max along the span (Fig. 11)\n")
+        rows = []
+        for name in ("MG-1", "MG-2"):
+            m = t[name]
+            rows.append([name, "218 (v_res1)", f"{m['peak_speed_kmh']:.0f}", f"{m['peak_av_max']:.3f}",
+                         f"{m['av_max_at_vres1']:.3f}", f"{m['av_max_at_vres2']:.3f}",
+                         f"{m['profile_v1'][9]:.2f} / {m['profile_v2'][9]:.2f}", f"{max(m['profile_v1']):.2f} / {max(m['profile_v2']):.2f}"])
+        md.append(table(["vehicle", "paper: peak at (km/h)", "FMU: peak at (km/h)", "peak a_v,max (m/s^2)",
+                         "a_v,max at v_res1", "a_v,max at v_res2", "mid-span a_b,max v_res1 / v_res2",
+                         "largest a_b,max v_res1 / v_res2"], rows))
+        m1 = t["MG-1"]
+        md.append(f"\nAs in the paper, the vehicles' response is largest near the first resonant speed and "
+                  f"suppressed at the second ({m1['av_max_at_vres2']:.3f} against {m1['peak_av_max']:.3f} m/s^2 for "
+                  f"MG-1), and MG-1 and MG-2 respond almost alike. The peak sits at {m1['peak_speed_kmh']:.0f} km/h, "
+                  "one or two grid steps below 218 km/h: the vehicles' acceleration is the bridge's response seen "
+                  "through each mass's own suspension (LQR at 2.24 rad/s plus the magnet stiffness), whose "
+                  "phase and gain shift the peak of a_v,max away from the exact passage resonance v = f1 d. "
+                  "Fig. 11: at v_res1 the span is governed by the antisymmetric mode (small mid-span value, "
+                  "peaks near the quarter points), at v_res2 the mid-span acceleration is not amplified: the "
+                  "paper's 'suppression' of the symmetric mode by the row of masses. The paper states no "
+                  "number for these curves.\n")
+
+    t = s["seismic"]
+    if t:
+        g = t["ground"]
+        v1 = t["resonant_speeds_kmh"][0]
+        md.append("## Section 6.4: horizontal ground motion, wave passage (Figs 10-15)\n")
+        md.append(f"Record: {g['record']} (`{g['record_file']}`, sha256 listed in PROVENANCE.md: "
+                  f"{g['record_sha256_listed_in_PROVENANCE.md']}), baseline '{g['baseline']}', scale {g['scale']}, "
+                  f"train entry at record time {g['entry_time']} s (peak ground velocity "
+                  f"{g['peak_ground_velocity_m_s']:.3f} m/s at {g['peak_ground_velocity_time_s']:.2f} s), each run "
+                  f"from {g['lead_time_s']} s before the entry with the bridge at rest.\n\n")
+        rows = []
+        for name in ("MG-1", "MG-2"):
+            calm, quake, slow = t[name]["no ground motion"], t[name]["seismic c=1000"], t[name]["seismic c=500"]
+            rows.append([name, f"{calm[f'av_max_at_{v1:.1f}']:.3f} -> {quake[f'av_max_at_{v1:.1f}']:.3f}",
+                         f"{100 * quake['share_above_0.05g']:.0f}% (c=1000), {100 * slow['share_above_0.05g']:.0f}% (c=500)",
+                         f"{calm[f'beam_peak_at_{v1:.1f}']:.2f} -> {quake[f'beam_peak_at_{v1:.1f}']:.2f} "
+                         f"(sweep max {quake['peak_beam_acceleration']:.2f}; c=500 {slow['peak_beam_acceleration']:.2f})",
+                         f"{calm['min_gap']:.4f}..{calm['max_gap']:.4f} -> {quake['min_gap']:.4f}..{quake['max_gap']:.4f} "
+                         f"(c=500 {slow['min_gap']:.4f}..{slow['max_gap']:.4f})",
+                         f"{calm['max_control_effort']:.3f} -> {quake['max_control_effort']:.3f} (c=500 {slow['max_control_effort']:.3f})"])
+        md.append(table(["vehicle", "a_v,max at v_res1, no ground -> seismic (m/s^2)",
+                         "speeds with a_v,max > 0.05 g (paper: 'most')",
+                         "a_b,max (m/s^2) at v_res1 (paper: slightly > 0.5 g = 4.9)", "gap range (m)", "F_max/p0"], rows))
+        wc = t["window_check"]
+        share = min(t[n]["seismic c=1000"]["share_above_0.05g"] for n in ("MG-1", "MG-2"))
+        md.append("\nThe trends are the paper's: seismic inputs amplify the vehicles' accelerations past "
+                  f"0.05 g at {100 * share:.0f}% of the speeds, widen the gap range (MG-2, with the smaller gap, comes closest to the "
+                  "guideway) and raise the control effort; a slower wave (c = 500 m/s, twice the lag) "
+                  "shakes harder. " + beam_words(t, v1) + " The record differs from the paper's (TAP017 EW stands in for "
+                  "the unavailable TAP003: PGA 0.114 g, PGD 23 cm), and only the tower *separation* "
+                  "d_xL - d_x0 loads the deck, which for a lag L/c of 0.08 s is about the ground "
+                  "velocity times 0.08 s (1.7 cm at this record's peak). Window check (a_v,max at v_res1 against the "
+                  "whole record): " + ", ".join(f"lead {r[0]} s: {r[-1]:+.2f}%" for r in wc[1:])
+                  + "; the default lead is converged.\n")
+
+    t = s["constraints"]
+    if t:
+        md.append("## Section 6.5: constraint rule base (a_max = 0.5 m/s^2, dh = 0.02 m; Figs 10, 13-16)\n")
+        rows = []
+        for name in ("MG-1", "MG-2"):
+            for label in ("constraints c=1000", "constraints c=500"):
+                q = t[name][label]
+                rows.append([name, label.replace("constraints ", ""), f"{q['min_gap']:.4f}..{q['max_gap']:.4f}",
+                             f"{q['min_av_max']:.2f}..{q['peak_av_max']:.2f}", f"{q['max_exceedances']:.0f}",
+                             f"{q['max_control_effort']:.3f}",
+                             f"{q['mean_effort_below_vres2']:.3f} / {q['mean_effort_above_vres2']:.3f}"
+                             if q['mean_effort_above_vres2'] is not None and q['mean_effort_below_vres2'] is not None else "-",
+                             f"{q['max_actuator_effort']:.3f} / {q['max_levitation_effort']:.3f}",
+                             f"{100 * q['actuator_dominates_share']:.0f}%"])
+        md.append(table(["vehicle", "wave speed", "gap range (m) (paper: within h0 ± 0.02)",
+                         "a_v,max (m/s^2) (paper: <= 0.5)", "most mass-steps beyond a_max",
+                         "F_max/p0 max", "mean F_max/p0 below / above v_res2 (paper: decays above 245)",
+                         "max ΔF/p0 / ΔG/p0", "speeds where actuator > regulation (paper: actuator dominates)"], rows))
+        md.append("\nAgreement: the rule base holds every gap inside the band, needs far larger control efforts "
+                  "than the unconstrained controller, more at c = 500 m/s than at 1000 m/s, and the actuator "
+                  "(ΔF) carries most of it, the voltage regulation (ΔG) little - the paper's Fig. 16 and "
+                  "conclusion 5. Differences: (1) the paper reports both limits met; here the gap band and "
+                  "|a| <= 0.5 m/s^2 cannot both hold when the seismic gap motion is fast (rule 4), the FMU lets "
+                  "the gap win (INTERPRETATION.md asks for a stable rule base that keeps the gap in band) and "
+                  "counts the exceedances, so a_v,max rises to several m/s^2 while the band is met; (2) the "
+                  "control effort does not decay above 245 km/h: the constraint force is set by how fast the gap "
+                  "must be stopped at a band edge, which grows with the ground-driven gap rate rather than with "
+                  "the bridge's feedback, which is what the paper invokes for its decay.\n")
+    md.append("## How to regenerate\n\n```sh\nsource scripts/python-env.sh\npython examples/studies/run_all.py "
+              "--out out/studies      # add --quick for the CI subset\n```\n")
+    path = os.path.join(out, "REPORT.md")
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write("\n".join(md))
+    return path
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--out", default=os.path.join("out", "studies"))
+    args = p.parse_args(argv)
+    print(f"wrote {write_report(args.out)}")
+
+
+if __name__ == "__main__":
+    main()

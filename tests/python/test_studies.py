@@ -1,0 +1,133 @@
+"""The scripted studies of examples/studies/ in their --quick form: files written, and the
+physical trends of the paper (resonance near v_res1, suppression near v_res2, seismic
+amplification, the constraint band held)."""
+
+import json
+import os
+import sys
+
+import numpy as np
+import pytest
+
+from maglev_tools.provenance import read_csv_header
+from maglev_tools.runner import Case, FmuInstance, run_cases
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "examples", "studies"))
+
+
+@pytest.fixture(scope="module")
+def studies(fmu, tmp_path_factory):
+    import run_all
+
+    out = tmp_path_factory.mktemp("studies")
+    run_all.main(["--out", str(out), "--quick", "--no-progress", "--fmu", fmu])
+    summaries = {}
+    for name in ("tables", "tr06", "ziegler_nichols", "speed_sweep", "seismic", "constraints"):
+        with open(out / name / "summary.json") as f:
+            summaries[name] = json.load(f)
+    return out, summaries
+
+
+def test_every_study_writes_its_files_with_provenance(studies):
+    out, summaries = studies
+    assert (out / "REPORT.md").exists()
+    report = (out / "REPORT.md").read_text()
+    for section in ("Tables 1 and 2", "Section 6.1", "Section 6.2", "Section 6.3", "Section 6.4", "Section 6.5"):
+        assert section in report
+    for name, summary in summaries.items():
+        assert summary["files"], name
+        pngs = [f for f in summary["files"] if f.endswith(".png")]
+        csvs = [f for f in summary["files"] if f.endswith(".csv")]
+        assert pngs and csvs, name
+        for f in summary["files"]:
+            assert (out / name / f).stat().st_size > 0
+        header = read_csv_header(out / name / csvs[0])
+        assert header["fmu_guid"] == summary["fmu_guid"]
+        assert {"fmpy", "numpy", "python", "project_commit", "fmu_sha256"} <= set(header)
+
+
+def test_tables_match_the_paper(studies):
+    t = studies[1]["tables"]
+    assert abs(t["frequencies_Hz"][0] / 2.42 - 1) < 0.005 and t["mode_types"][0] == "antisymmetric"
+    assert abs(t["frequencies_Hz"][1] / 2.72 - 1) < 0.005 and t["mode_types"][1] == "symmetric"
+    assert abs(t["resonant_speeds_kmh"][0] / 218 - 1) < 0.01
+    assert abs(t["resonant_speeds_kmh"][1] / 245 - 1) < 0.01
+
+
+def test_tr06_is_nearly_quasi_static_and_converged(studies):
+    t = studies[1]["tr06"]
+    assert 0.95 < t["dynamic amplification (masses / quasi-static)"] < 1.1
+    assert t["deflection change dt 0.005 -> 0.001 s (% of peak)"] < 2
+
+
+def test_ziegler_nichols_finds_the_linearised_boundary(studies):
+    t = studies[1]["ziegler_nichols"]
+    for name in ("MG-1", "MG-2"):
+        c = t["critical"][name]
+        assert abs(c["K_cr"] / c["K_cr_linearised"] - 1) < 0.1
+        assert abs(c["T_cr"] / c["T_cr_linearised"] - 1) < 0.1
+    assert t["fig9_relative_difference_MG1_MG2"] < 0.05
+
+
+def test_resonance_near_the_first_and_suppression_near_the_second_speed(studies):
+    t = studies[1]["speed_sweep"]
+    for name in ("MG-1", "MG-2"):
+        m = t[name]
+        assert m["av_max_at_205"] > 1.4 * m["av_max_at_vres2"]
+        assert m["av_max_at_vres1"] > 1.2 * m["av_max_at_vres2"]
+        assert 195 <= m["peak_speed_kmh"] <= 225
+        # Fig. 11: mid-span is a node of the antisymmetric mode governing v_res1.
+        assert m["profile_v1"][9] < 0.6 * max(m["profile_v1"])
+    assert abs(t["MG-1"]["peak_av_max"] / t["MG-2"]["peak_av_max"] - 1) < 0.2
+
+
+def test_seismic_inputs_amplify_the_crossing(studies):
+    t = studies[1]["seismic"]
+    v1 = t["resonant_speeds_kmh"][0]
+    for name in ("MG-1", "MG-2"):
+        calm, quake, slow = t[name]["no ground motion"], t[name]["seismic c=1000"], t[name]["seismic c=500"]
+        assert quake[f"av_max_at_{v1:.1f}"] > 1.5 * calm[f"av_max_at_{v1:.1f}"]
+        assert quake["min_av_max"] > 0.05 * 9.81
+        assert quake["max_gap"] - quake["min_gap"] > calm["max_gap"] - calm["min_gap"]
+        assert quake[f"beam_peak_at_{v1:.1f}"] > calm[f"beam_peak_at_{v1:.1f}"]
+        assert slow["peak_av_max"] > quake["peak_av_max"]
+    assert abs(t["window_check"][2][-1]) < 0.5  # the default 20 s lead is converged
+
+
+def test_the_constraint_rule_base_holds_the_band(studies):
+    t = studies[1]["constraints"]
+    for name, h0 in (("MG-1", 0.15), ("MG-2", 0.10)):
+        free = t[name]["w/o constraints c=1000"]
+        for label in ("constraints c=1000", "constraints c=500"):
+            q = t[name][label]
+            assert q["min_gap"] >= h0 - 0.02 - 1e-6 and q["max_gap"] <= h0 + 0.02 + 1e-6
+            assert q["max_control_effort"] > free["max_control_effort"]
+            assert q["actuator_dominates_share"] == 1.0
+        assert free["min_gap"] < h0 - 0.02  # without the rule base the band is left
+        assert t[name]["constraints c=500"]["max_control_effort"] > t[name]["constraints c=1000"]["max_control_effort"]
+
+
+def test_a_reused_instance_equals_fresh_ones_and_a_pool_equals_one_process(fmu):
+    cases = [Case({"train.speed": 60.0, "train.entryTime": 0.3, "control.constraints": True}, stop=2.0,
+                  histories=("vehicle[2].gap",)),
+             Case({"train.speed": 70.0, "train.entryTime": 0.3}, stop=2.0, histories=("vehicle[2].gap",))]
+    with FmuInstance(fmu) as one:
+        reused = [one.run(c) for c in cases]
+    with FmuInstance(fmu) as fresh:
+        alone = fresh.run(cases[1])
+    assert np.array_equal(reused[1].histories["vehicle[2].gap"], alone.histories["vehicle[2].gap"])
+    pooled = run_cases(cases, fmu, jobs=2, progress=False)
+    for a, b in zip(pooled, reused):
+        assert a.values == b.values
+
+
+def test_a_discarded_step_is_recorded_not_raised(fmu):
+    # P-only with a tiny gain: the loop is unstable and the gap closes (section 6.2).
+    case = Case({"train.speed": 245 / 3.6, "train.entryTime": 0.5, "vehicle.nominalGap": 0.10, "control.Kp": 0.02,
+                 "control.Ki": 0.0, "control.Kd": 0.0}, stop=12.0)
+    with FmuInstance(fmu) as instance:
+        result = instance.run(case)
+        assert result.status == "discard" and 0.5 < result.failed_at < 12.0
+        again = instance.run(Case({"train.speed": 60.0, "train.entryTime": 0.3}, stop=1.0))
+        assert again.ok
