@@ -45,7 +45,7 @@ fn exponent(points: &[(f64, f64)]) -> f64 {
 
 fn main() {
     let (modes, masses) = ([16, 64, 256], [8, 32, 128]);
-    let mut table = vec![[0.0; 3]; 3];
+    let mut table = [[0.0; 3]; 3];
     println!("microseconds per internal step (median of 5), all masses on the bridge");
     println!("{:>8} | {:>10} {:>10} {:>10}", "N \\ K", masses[0], masses[1], masses[2]);
     for (i, &n) in modes.iter().enumerate() {
