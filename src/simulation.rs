@@ -23,7 +23,9 @@ use crate::controller::{ConstraintLimits, GapForecast, Rule};
 use crate::ground_motion::{GroundMotion, LinearInput};
 use crate::irregularity::RailProfile;
 use crate::parameters::{LoadModel, ParameterError, Parameters};
-use crate::vehicle::{apply_accelerations, GuidewayMotion, MaglevUnit, MassState, Predictor, StepFactors};
+use crate::vehicle::{
+    apply_accelerations, GuidewayMotion, Kinematics, MaglevUnit, MassState, Predictor, StepFactors,
+};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -192,6 +194,7 @@ struct Workspace {
     previous_changes: Vec<f64>,
     next_masses: Vec<MassState>,
     predictors: Vec<(Predictor, Predictor)>,
+    gap_locked: Vec<bool>,
     q_pred: Vec<f64>,
     v_pred: Vec<f64>,
     inverse: Vec<f64>,
@@ -300,6 +303,7 @@ impl Simulation {
             previous_changes: vec![0.0; k],
             next_masses: vec![MassState::default(); k],
             predictors: vec![Default::default(); k],
+            gap_locked: vec![false; k],
             q_pred: vec![0.0; n],
             v_pred: vec![0.0; n],
             inverse: vec![0.0; n],
@@ -485,6 +489,7 @@ impl Simulation {
                 velocity: s.error_rate + h * (1.0 - gamma) * s.error_acceleration,
             };
             self.work.predictors[k] = (mass, error);
+            self.work.gap_locked[k] = false;
             // Predictor of the load: its value at t plus h times its rate, which the state gives.
             self.work.forces[k] = self.beam_load(s) + h * self.beam_load_rate(s);
         }
@@ -539,14 +544,15 @@ impl Simulation {
                 let guideway = self.guideway_from_work(k, factors.velocity / factors.displacement);
                 let (mass_predictor, error_predictor) = self.work.predictors[k];
                 if self.parameters.train.load_model == LoadModel::Maglev {
-                    let s = &mut self.work.next_masses[k];
+                    let newmark = |predictor| Kinematics { predictor, factors };
                     let r = correct_mass(
                         &self.unit,
-                        s,
-                        (mass_predictor, error_predictor),
-                        factors,
+                        &mut self.work.next_masses[k],
+                        &self.state.masses[k],
+                        &mut self.work.gap_locked[k],
+                        (newmark(mass_predictor), newmark(error_predictor)),
                         guideway,
-                        limits.as_ref(),
+                        limits.as_ref().map(|l| (l, h, beta)),
                     );
                     unbalanced_squared += r * r;
                 } else {
@@ -826,58 +832,78 @@ impl Simulation {
 }
 
 /// One corrector pass for a maglev mass; returns its unbalanced force for eq. 40 (N).
+///
+/// The comfort limit prescribes the end-of-step acceleration itself. The gap limit is a
+/// position constraint; imposed through Newmark's average-acceleration relation it would make
+/// the acceleration alternate from step to step (a_n+1 + a_n fixed by the target, a mode the
+/// rule does not damp). While it binds, the mass therefore moves with constant acceleration
+/// over the step, x = x_n + h v_n + h^2 a / 2 and v = v_n + h a, and a is stored as the
+/// end-of-step acceleration: the next step starts from it with no jump. Once the gap limit
+/// has bound in an iteration, the step keeps that kinematics (`gap_locked`) so that the
+/// iteration sees a continuous map and converges.
 fn correct_mass(
     unit: &MaglevUnit,
     s: &mut MassState,
-    (mass_predictor, error_predictor): (Predictor, Predictor),
-    factors: StepFactors,
+    start: &MassState,
+    gap_locked: &mut bool,
+    (mass, error): (Kinematics, Kinematics),
     guideway: GuidewayMotion,
-    limits: Option<&ConstraintLimits>,
+    limits: Option<(&ConstraintLimits, f64, f64)>,
 ) -> f64 {
     let gap = unit.nominal_gap;
-    apply_accelerations(s, mass_predictor, error_predictor, factors, guideway, gap);
-    let lin = unit.linearise(s, factors);
+    apply_accelerations(s, mass, error, guideway, gap);
+    let lin = unit.linearise(s, mass.factors, error.factors);
     let [[j11, j12], [j21, j22]] = lin.jacobian;
     let determinant = j11 * j22 - j12 * j21;
     let (r1, r2) = (lin.force_residual, lin.circuit_residual);
     let free_acceleration = s.acceleration + (-r1 * j22 + r2 * j12) / determinant;
     let free_error_acceleration = s.error_acceleration + (-r2 * j11 + r1 * j21) / determinant;
+    let mut kinematics = mass;
     let mut constrained = false;
     s.rule = Rule::Free;
-    if let Some(limits) = limits {
-        let forecast = GapForecast {
-            gap0: gap + mass_predictor.displacement - guideway.height,
-            gap_slope: factors.displacement,
-            rate0: mass_predictor.velocity - guideway.rate,
-            rate_slope: factors.velocity,
-        };
-        let (low, high) = limits.safe_accelerations(&forecast);
+    s.acceleration = free_acceleration;
+    s.error_acceleration = free_error_acceleration;
+    if let Some((limits, h, beta)) = limits {
         let a_max = limits.max_acceleration;
         let comfortable = free_acceleration.max(-a_max).min(a_max);
-        let chosen = comfortable.max(low).min(high);
-        if chosen != free_acceleration {
+        let steady = Kinematics {
+            predictor: Predictor {
+                displacement: start.displacement + h * start.velocity,
+                velocity: start.velocity,
+            },
+            factors: StepFactors { displacement: 0.5 * h * h, velocity: h },
+        };
+        let forecast = GapForecast {
+            gap0: gap + steady.predictor.displacement - guideway.height,
+            gap_slope: steady.factors.displacement,
+            rate0: steady.predictor.velocity - guideway.rate,
+            rate_slope: steady.factors.velocity,
+        };
+        let (low, high) = limits.safe_accelerations(&forecast);
+        // The step's mean acceleration under Newmark, as the displacement sees it.
+        let mean = (1.0 - 2.0 * beta) * start.acceleration + 2.0 * beta * comfortable;
+        *gap_locked |= mean < low || mean > high;
+        let safety = *gap_locked;
+        let chosen = if safety { mean.max(low).min(high) } else { comfortable };
+        if safety || chosen != free_acceleration {
             constrained = true;
-            s.rule = if chosen != comfortable {
-                if chosen.abs() > a_max {
-                    Rule::GapOverAcceleration
-                } else {
-                    Rule::Gap
-                }
-            } else {
-                Rule::Acceleration
+            s.rule = match (safety, chosen.abs() > a_max) {
+                (true, true) => Rule::GapOverAcceleration,
+                (true, false) => Rule::Gap,
+                (false, _) => Rule::Acceleration,
             };
+            if safety {
+                kinematics = steady;
+            }
             // Newton step of the circuit row alone with the acceleration prescribed.
-            let change = chosen - s.acceleration;
-            s.error_acceleration -= (r2 + j21 * change) / j22;
             s.acceleration = chosen;
+            apply_accelerations(s, kinematics, error, guideway, gap);
+            let lin = unit.linearise(s, kinematics.factors, error.factors);
+            s.error_acceleration -= lin.circuit_residual / lin.jacobian[1][1];
         }
     }
-    if !constrained {
-        s.acceleration = free_acceleration;
-        s.error_acceleration = free_error_acceleration;
-    }
-    apply_accelerations(s, mass_predictor, error_predictor, factors, guideway, gap);
-    let lin = unit.linearise(s, factors);
+    apply_accelerations(s, kinematics, error, guideway, gap);
+    let lin = unit.linearise(s, kinematics.factors, error.factors);
     let mass_unbalance = if constrained {
         // The constraint force is the Lagrange multiplier that satisfies the mass row.
         s.constraint_force = lin.force_residual;
@@ -886,6 +912,6 @@ fn correct_mass(
         s.constraint_force = 0.0;
         lin.force_residual
     };
-    let circuit_unbalance = unit.circuit_force_equivalent(s, &lin, factors);
+    let circuit_unbalance = unit.circuit_force_equivalent(s, &lin, error.factors);
     (mass_unbalance * mass_unbalance + circuit_unbalance * circuit_unbalance).sqrt()
 }

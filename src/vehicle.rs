@@ -181,8 +181,9 @@ impl MaglevUnit {
             - ki * s.error
     }
 
-    /// Residuals of both rows and their Jacobian in the end-of-step accelerations.
-    pub fn linearise(&self, s: &MassState, factors: StepFactors) -> Linearisation {
+    /// Residuals of both rows and their Jacobian in the end-of-step accelerations, for the
+    /// kinematic factors of the mass coordinate (`mass`) and of the control error (`error`).
+    pub fn linearise(&self, s: &MassState, mass: StepFactors, error: StepFactors) -> Linearisation {
         let (kp, ki, kd) = self.pid;
         let ratio = self.nominal_ratio - s.error;
         let force_residual =
@@ -190,13 +191,14 @@ impl MaglevUnit {
                 - (self.coupling * ratio * ratio - self.weight);
         let inertia = self.inductance + kd;
         let circuit_residual = inertia * s.error_acceleration - self.circuit_rhs(s);
-        let (b, g) = (factors.displacement, factors.velocity);
+        let (b, g) = (mass.displacement, mass.velocity);
+        let (be, ge) = (error.displacement, error.velocity);
         let r0 = self.resistance;
         let jacobian = [
-            [self.mass + self.lqr_damping * g + self.lqr_stiffness * b, 2.0 * self.coupling * ratio * b],
+            [self.mass + self.lqr_damping * g + self.lqr_stiffness * b, 2.0 * self.coupling * ratio * be],
             [
                 r0 * b * s.error_rate - r0 * g * ratio,
-                inertia + (kp + r0 * s.gap) * g + ki * b + r0 * s.gap_rate * b,
+                inertia + (kp + r0 * s.gap) * ge + ki * be + r0 * s.gap_rate * be,
             ],
         ];
         Linearisation { force_residual, circuit_residual, jacobian }
@@ -209,19 +211,27 @@ impl MaglevUnit {
     }
 }
 
-/// Sets the end-of-step kinematics of a coordinate pair from its accelerations.
+/// How one coordinate's end-of-step displacement and velocity follow from its acceleration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Kinematics {
+    /// Values for zero end-of-step acceleration.
+    pub predictor: Predictor,
+    /// Their sensitivities to it.
+    pub factors: StepFactors,
+}
+
+/// Sets the end-of-step kinematics of the mass and the control error from their accelerations.
 pub fn apply_accelerations(
     s: &mut MassState,
-    mass_predictor: Predictor,
-    error_predictor: Predictor,
-    factors: StepFactors,
+    mass: Kinematics,
+    error: Kinematics,
     guideway: GuidewayMotion,
     nominal_gap: f64,
 ) {
-    s.displacement = mass_predictor.displacement + factors.displacement * s.acceleration;
-    s.velocity = mass_predictor.velocity + factors.velocity * s.acceleration;
-    s.error = error_predictor.displacement + factors.displacement * s.error_acceleration;
-    s.error_rate = error_predictor.velocity + factors.velocity * s.error_acceleration;
+    s.displacement = mass.predictor.displacement + mass.factors.displacement * s.acceleration;
+    s.velocity = mass.predictor.velocity + mass.factors.velocity * s.acceleration;
+    s.error = error.predictor.displacement + error.factors.displacement * s.error_acceleration;
+    s.error_rate = error.predictor.velocity + error.factors.velocity * s.error_acceleration;
     s.gap = nominal_gap + s.displacement - guideway.height;
     s.gap_rate = s.velocity - guideway.rate;
 }
