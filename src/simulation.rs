@@ -810,6 +810,18 @@ impl Simulation {
         self.stations(&self.state.qdd)
     }
 
+    /// Deflection at station x/L = (j + 1)/20 (m).
+    pub fn station_deflection(&self, j: usize) -> f64 {
+        let n = self.beam.modes();
+        dot(&self.station_sines[j * n..(j + 1) * n], &self.state.q)
+    }
+
+    /// Acceleration at station x/L = (j + 1)/20 (m/s^2).
+    pub fn station_acceleration(&self, j: usize) -> f64 {
+        let n = self.beam.modes();
+        dot(&self.station_sines[j * n..(j + 1) * n], &self.state.qdd)
+    }
+
     fn stations(&self, values: &[f64]) -> [f64; STATIONS] {
         let mut out = [0.0; STATIONS];
         for (o, row) in out.iter_mut().zip(self.station_sines.chunks(self.beam.modes())) {

@@ -57,3 +57,10 @@ pub fn page(interface: &Interface, body: &str) -> String {
 pub fn maglev_bridge() -> String {
     include_str!("maglev_bridge.html").to_string()
 }
+
+/// NullOutputs: what it is for.
+pub fn null_outputs() -> String {
+    "<p>An FMU with MaglevBridge's inputs and outputs and no equations: every output reads 0. \
+     Timing an importer's loop on it measures the importer's own cost (see BENCHMARKS.md).</p>"
+        .to_string()
+}

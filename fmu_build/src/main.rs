@@ -2,8 +2,9 @@
 //!
 //! `cargo run --release -p fmu_build` builds MaglevBridge.fmu with the default 8 vehicle slots.
 //! Options: `--slots N` (a build for longer trains, written as MaglevBridge-N.fmu),
-//! `--out DIR`, and `--model-description` to rewrite the committed
-//! `modelDescription/modelDescription.xml` from the variable table.
+//! `--out DIR`, `--model-description` to rewrite the committed
+//! `modelDescription/modelDescription.xml` from the variable table, and `--bench` to build the
+//! benchmark FMUs too (NullOutputs.fmu).
 //!
 //! For each model the steps are the same: compile its cdylib crate in release mode, generate
 //! the modelDescription.xml from the model's table, write documentation/index.html from the
@@ -32,22 +33,38 @@ struct Product {
     documentation: fn() -> String,
     /// Files copied into resources/ (relative to the workspace root).
     resources: &'static [&'static str],
+    /// Built only with `--bench` (FMUs for measuring importers, not for users).
+    bench_only: bool,
 }
 
-const PRODUCTS: &[Product] = &[Product {
-    identifier: "MaglevBridge",
-    package: "maglev_bridge_fmu",
-    library: "libmaglev_bridge_fmu.so",
-    slots_variable: Some("MAGLEV_BRIDGE_SLOTS"),
-    interface: maglev_bridge::models::maglev_bridge::interface,
-    documentation: documentation::maglev_bridge,
-    resources: &["data/TAP017-E.AT2", "data/IELC180.AT2", "data/IELC180.DT2", "data/PROVENANCE.md"],
-}];
+const PRODUCTS: &[Product] = &[
+    Product {
+        identifier: "MaglevBridge",
+        package: "maglev_bridge_fmu",
+        library: "libmaglev_bridge_fmu.so",
+        slots_variable: Some("MAGLEV_BRIDGE_SLOTS"),
+        interface: maglev_bridge::models::maglev_bridge::interface,
+        documentation: documentation::maglev_bridge,
+        resources: &["data/TAP017-E.AT2", "data/IELC180.AT2", "data/IELC180.DT2", "data/PROVENANCE.md"],
+        bench_only: false,
+    },
+    Product {
+        identifier: "NullOutputs",
+        package: "null_outputs_fmu",
+        library: "libnull_outputs_fmu.so",
+        slots_variable: None,
+        interface: null_outputs_fmu::null_interface,
+        documentation: documentation::null_outputs,
+        resources: &[],
+        bench_only: true,
+    },
+];
 
 struct Options {
     slots: usize,
     out: PathBuf,
     model_description: bool,
+    bench: bool,
 }
 
 fn parse(root: &Path) -> Result<Options, String> {
@@ -55,6 +72,7 @@ fn parse(root: &Path) -> Result<Options, String> {
         slots: maglev_bridge::models::maglev_bridge::DEFAULT_SLOTS,
         out: root.join("target").join("fmu"),
         model_description: false,
+        bench: false,
     };
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
@@ -69,6 +87,7 @@ fn parse(root: &Path) -> Result<Options, String> {
             }
             "--out" => options.out = PathBuf::from(args.next().ok_or("--out needs a folder")?),
             "--model-description" => options.model_description = true,
+            "--bench" => options.bench = true,
             other => {
                 return Err(format!("unknown option {other}; see the doc comment of fmu_build/src/main.rs"))
             }
@@ -87,7 +106,8 @@ fn target_dir(root: &Path) -> PathBuf {
 
 fn build(product: &Product, options: &Options, root: &Path) -> Result<PathBuf, String> {
     let interface = (product.interface)(options.slots).map_err(|e| format!("{}: {e}", product.identifier))?;
-    if options.model_description && options.slots == maglev_bridge::models::maglev_bridge::DEFAULT_SLOTS {
+    let default_slots = options.slots == maglev_bridge::models::maglev_bridge::DEFAULT_SLOTS;
+    if options.model_description && default_slots && !product.bench_only {
         let path = root.join("modelDescription").join("modelDescription.xml");
         std::fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
         std::fs::write(&path, interface.model_description_xml()).map_err(|e| e.to_string())?;
@@ -116,7 +136,7 @@ fn build(product: &Product, options: &Options, root: &Path) -> Result<PathBuf, S
     let html = documentation::page(&interface, &(product.documentation)());
     files.push(("documentation/index.html".into(), html.into_bytes()));
     let _ = std::fs::remove_dir_all(&staging);
-    let name = if options.slots == maglev_bridge::models::maglev_bridge::DEFAULT_SLOTS {
+    let name = if default_slots || product.slots_variable.is_none() {
         format!("{}.fmu", product.identifier)
     } else {
         format!("{}-{}.fmu", product.identifier, options.slots)
@@ -135,7 +155,7 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    for product in PRODUCTS {
+    for product in PRODUCTS.iter().filter(|p| options.bench || !p.bench_only) {
         match build(product, &options, &root) {
             Ok(path) => println!("wrote {}", path.display()),
             Err(message) => {

@@ -613,7 +613,7 @@ fn build_table(slots: usize) -> Vec<Entry> {
             VarType::Real,
             Some(si::M),
             &format!("Deflection {x}"),
-            Access::Station(j, |s, j| s.station_deflections()[j]),
+            Access::Station(j, |s, j| s.station_deflection(j)),
         );
     }
     for j in 0..STATIONS {
@@ -623,7 +623,7 @@ fn build_table(slots: usize) -> Vec<Entry> {
             VarType::Real,
             Some(si::M_PER_S2),
             &format!("Acceleration {x}"),
-            Access::Station(j, |s, j| s.station_accelerations()[j]),
+            Access::Station(j, |s, j| s.station_acceleration(j)),
         );
     }
     for j in 0..STATIONS {
