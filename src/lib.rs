@@ -27,6 +27,7 @@ pub mod ground_motion;
 pub mod irregularity;
 pub mod models;
 pub mod parameters;
+pub mod records;
 pub mod simulation;
 pub mod vehicle;
 

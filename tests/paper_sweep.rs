@@ -51,3 +51,19 @@ fn resonance_at_the_first_resonant_speed_and_suppression_at_the_second() {
         assert!((a.1 / b.1 - 1.0).abs() < 0.15, "MG-1 {} vs MG-2 {} at {} km/h", a.1, b.1, a.0);
     }
 }
+
+#[test]
+fn the_peak_below_v_res1_is_the_load_patterns_not_the_vehicles() {
+    // Constant moving forces on the same bridge: the quarter-span acceleration (the first,
+    // antisymmetric mode) peaks below v_res,1 as well, within 5 km/h of the maglev train's peak.
+    let mut forces = Parameters::mg1();
+    forces.train.load_model = maglev_bridge::LoadModel::MovingForce;
+    let moving = sweep(&forces);
+    let maglev = sweep(&Parameters::mg1());
+    let argmax = |rows: &[(f64, f64, f64, f64)], pick: fn(&(f64, f64, f64, f64)) -> f64| {
+        rows.iter().max_by(|a, b| pick(a).total_cmp(&pick(b))).unwrap().0
+    };
+    let (forces_peak, maglev_peak) = (argmax(&moving, |r| r.2), argmax(&maglev, |r| r.1));
+    println!("quarter-span a_b,max under moving forces peaks at {forces_peak} km/h; maglev a_v,max at {maglev_peak} km/h");
+    assert!(forces_peak < 217.6 && (forces_peak - maglev_peak).abs() <= 5.0);
+}

@@ -64,3 +64,19 @@ pub fn null_outputs() -> String {
      Timing an importer's loop on it measures the importer's own cost (see BENCHMARKS.md).</p>"
         .to_string()
 }
+
+/// GroundMotion: what it plays back and how it connects to MaglevBridge.
+pub fn ground_motion() -> String {
+    "<h2>What it is</h2><p>Plays back a PEER ground-motion record from <code>resources/</code> \
+     (choose it with <code>record.number</code>; provenance in <code>resources/PROVENANCE.md</code>) as the \
+     horizontal displacement of the left tower, and of the right tower delayed by \
+     <code>bridge.span / ground.waveSpeed</code>. Accelerations (.AT2, in g) are integrated twice with the \
+     trapezoidal rule from rest, without further baseline correction (the PEER records are already \
+     corrected); displacements (.DT2, in cm) are converted to m. Between samples the displacement is \
+     linear, and its first output derivative is the slope of that segment.</p>\
+     <h2>With MaglevBridge</h2><p>Connect <code>ground.displacementLeft</code> and \
+     <code>ground.displacementRight</code> to the inputs of the same names of MaglevBridge.fmu and set \
+     MaglevBridge's <code>ground.rightFromLag = false</code>, so that it takes the right tower from this \
+     FMU.</p>"
+        .to_string()
+}

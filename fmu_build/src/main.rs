@@ -49,6 +49,16 @@ const PRODUCTS: &[Product] = &[
         bench_only: false,
     },
     Product {
+        identifier: "GroundMotion",
+        package: "ground_motion_fmu",
+        library: "libground_motion_fmu.so",
+        slots_variable: None,
+        interface: maglev_bridge::models::ground_motion::interface,
+        documentation: documentation::ground_motion,
+        resources: &["data/TAP017-E.AT2", "data/IELC180.AT2", "data/IELC180.DT2", "data/PROVENANCE.md"],
+        bench_only: false,
+    },
+    Product {
         identifier: "NullOutputs",
         package: "null_outputs_fmu",
         library: "libnull_outputs_fmu.so",

@@ -2,6 +2,8 @@
 //!
 //! Safe Rust only; the C ABI is the `fmi2_export` crate's, which any model reuses.
 
+pub mod ground_motion;
 pub mod maglev_bridge;
 
+pub use ground_motion::GroundMotion;
 pub use maglev_bridge::MaglevBridge;
