@@ -137,6 +137,11 @@ impl SuspendedBeam {
         modes
     }
 
+    /// Resonant speeds v_i = f_i d of the natural modes for a load spacing d (m/s), ascending.
+    pub fn resonant_speeds(&self, spacing: f64) -> Vec<f64> {
+        self.natural_modes().iter().map(|m| m.frequency * spacing).collect()
+    }
+
     /// Fills `sines[n] = sin((n+1) pi x / L)` and `slopes[n]` = its x-derivative.
     pub fn mode_shapes(&self, x: f64, sines: &mut [f64], slopes: &mut [f64]) {
         mode_shapes(x / self.span * PI, &self.wavenumbers, sines, slopes);

@@ -15,8 +15,10 @@
 //!
 //! The chosen acceleration is clamp(clamp(a_free, comfort), safety): rule 1 when a_free is
 //! inside both, rule 3 when only comfort binds, rule 2 when safety binds within the comfort
-//! limit and rule 4 when safety forces |a| > a_max. Rule 4 cannot hold both targets (one
-//! degree of freedom); safety wins and the step is counted as an acceleration exceedance.
+//! limit and rule 4 when safety forces |a| > a_max. While safety binds, the mass moves with
+//! constant acceleration over the step (`simulation::correct_mass` says why), and the safety
+//! interval bounds that acceleration. Rule 4 cannot hold both targets (one degree of
+//! freedom); safety wins and the step is counted as an acceleration exceedance.
 //! The PID state is never clamped, so there is no integrator to wind up: after an episode
 //! the constraint force vanishes continuously and the LQR+PID loop takes over.
 

@@ -136,7 +136,7 @@ impl DisplacementRecord {
     /// the last after it (the ground at rest).
     pub fn at(&self, t: f64) -> f64 {
         let s = t / self.dt;
-        if !(s > 0.0) {
+        if s.is_nan() || s <= 0.0 {
             return self.values[0];
         }
         let i = s.floor() as usize;
@@ -150,7 +150,7 @@ impl DisplacementRecord {
     /// Time derivative of `at` (m/s): the slope of the segment containing t.
     pub fn rate(&self, t: f64) -> f64 {
         let s = t / self.dt;
-        if !(s >= 0.0) {
+        if s.is_nan() || s < 0.0 {
             return 0.0;
         }
         let i = s.floor() as usize;

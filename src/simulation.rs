@@ -805,6 +805,11 @@ impl Simulation {
         self.stations(&self.state.q)
     }
 
+    /// Velocity at the stations x/L = j/20, j = 1..19 (m/s).
+    pub fn station_velocities(&self) -> [f64; STATIONS] {
+        self.stations(&self.state.qd)
+    }
+
     /// Acceleration at the stations x/L = j/20, j = 1..19 (m/s^2).
     pub fn station_accelerations(&self) -> [f64; STATIONS] {
         self.stations(&self.state.qdd)
@@ -814,6 +819,12 @@ impl Simulation {
     pub fn station_deflection(&self, j: usize) -> f64 {
         let n = self.beam.modes();
         dot(&self.station_sines[j * n..(j + 1) * n], &self.state.q)
+    }
+
+    /// Velocity at station x/L = (j + 1)/20 (m/s).
+    pub fn station_velocity(&self, j: usize) -> f64 {
+        let n = self.beam.modes();
+        dot(&self.station_sines[j * n..(j + 1) * n], &self.state.qd)
     }
 
     /// Acceleration at station x/L = (j + 1)/20 (m/s^2).

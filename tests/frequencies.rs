@@ -24,7 +24,9 @@ fn resonant_speeds_match_table_2() {
     let p = Parameters::mg1();
     let modes = SuspendedBeam::new(&p.bridge).natural_modes();
     let spacing = p.train.intra_car_spacing + p.train.inter_car_spacing;
-    let speeds: Vec<f64> = modes[..2].iter().map(|m| m.frequency * spacing * 3.6).collect();
+    let speeds: Vec<f64> =
+        SuspendedBeam::new(&p.bridge).resonant_speeds(spacing).iter().map(|v| v * 3.6).collect();
+    assert_eq!(speeds[0], modes[0].frequency * spacing * 3.6);
     println!("resonant speeds {:.1} and {:.1} km/h", speeds[0], speeds[1]);
     assert!((speeds[0] / 218.0 - 1.0).abs() < 0.01);
     assert!((speeds[1] / 245.0 - 1.0).abs() < 0.01);

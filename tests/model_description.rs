@@ -13,6 +13,17 @@ fn committed_model_description_matches_the_table() {
 }
 
 #[test]
+fn committed_ground_motion_description_matches_its_table() {
+    let generated = maglev_bridge::models::ground_motion::interface(0).unwrap().model_description_xml();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/GroundMotion/modelDescription.xml");
+    let committed = std::fs::read_to_string(path).unwrap();
+    assert!(
+        committed == generated,
+        "GroundMotion's modelDescription.xml is stale: run fmu_build --model-description"
+    );
+}
+
+#[test]
 fn every_variable_has_a_description_and_reals_a_unit() {
     let iface = interface(DEFAULT_SLOTS).unwrap();
     for v in iface.variables() {

@@ -35,6 +35,8 @@ struct Product {
     resources: &'static [&'static str],
     /// Built only with `--bench` (FMUs for measuring importers, not for users).
     bench_only: bool,
+    /// Where `--model-description` writes its committed modelDescription.xml, if anywhere.
+    committed_description: Option<&'static str>,
 }
 
 const PRODUCTS: &[Product] = &[
@@ -47,6 +49,7 @@ const PRODUCTS: &[Product] = &[
         documentation: documentation::maglev_bridge,
         resources: &["data/TAP017-E.AT2", "data/IELC180.AT2", "data/IELC180.DT2", "data/PROVENANCE.md"],
         bench_only: false,
+        committed_description: Some("modelDescription/modelDescription.xml"),
     },
     Product {
         identifier: "GroundMotion",
@@ -57,6 +60,7 @@ const PRODUCTS: &[Product] = &[
         documentation: documentation::ground_motion,
         resources: &["data/TAP017-E.AT2", "data/IELC180.AT2", "data/IELC180.DT2", "data/PROVENANCE.md"],
         bench_only: false,
+        committed_description: Some("modelDescription/GroundMotion/modelDescription.xml"),
     },
     Product {
         identifier: "NullOutputs",
@@ -67,6 +71,7 @@ const PRODUCTS: &[Product] = &[
         documentation: documentation::null_outputs,
         resources: &[],
         bench_only: true,
+        committed_description: None,
     },
 ];
 
@@ -117,8 +122,10 @@ fn target_dir(root: &Path) -> PathBuf {
 fn build(product: &Product, options: &Options, root: &Path) -> Result<PathBuf, String> {
     let interface = (product.interface)(options.slots).map_err(|e| format!("{}: {e}", product.identifier))?;
     let default_slots = options.slots == maglev_bridge::models::maglev_bridge::DEFAULT_SLOTS;
-    if options.model_description && default_slots && !product.bench_only {
-        let path = root.join("modelDescription").join("modelDescription.xml");
+    if let Some(committed) =
+        product.committed_description.filter(|_| options.model_description && default_slots)
+    {
+        let path = root.join(committed);
         std::fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
         std::fs::write(&path, interface.model_description_xml()).map_err(|e| e.to_string())?;
         println!("wrote {}", path.display());
