@@ -1,18 +1,13 @@
 //! documentation/index.html of each FMU: the model's own text plus its variable table.
 
-use fmu_model::{Causality, Interface, Value};
+use fmu_model::{Interface, Value};
 
 fn escape(text: &str) -> String {
     fmu_model::xml_escape(text)
 }
 
 fn value(v: Option<Value>) -> String {
-    match v {
-        Some(Value::Real(x)) => format!("{x}"),
-        Some(Value::Integer(x)) => format!("{x}"),
-        Some(Value::Boolean(x)) => format!("{x}"),
-        None => String::new(),
-    }
+    v.map(|v| v.to_string()).unwrap_or_default()
 }
 
 /// The whole page: title, the model's text, then every variable with unit and meaning.
@@ -30,14 +25,7 @@ pub fn page(interface: &Interface, body: &str) -> String {
     );
     html.push_str("<h2>Variables</h2>\n<table><tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>meaning</th></tr>\n");
     for v in interface.variables() {
-        let causality = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-            Causality::Independent => "independent",
-        };
+        let causality = v.causality.name();
         html.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{causality}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(&v.name),

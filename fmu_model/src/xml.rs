@@ -38,22 +38,22 @@ pub fn real(x: f64) -> String {
 }
 
 fn value(v: Value) -> String {
-    match v {
-        Value::Real(x) => real(x),
-        Value::Integer(i) => i.to_string(),
-        Value::Boolean(b) => b.to_string(),
+    v.to_string()
+}
+
+/// Values as the XML writes them (Reals in their shortest exact form).
+impl std::fmt::Display for Value {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Value::Real(x) => f.write_str(&real(x)),
+            Value::Integer(i) => write!(f, "{i}"),
+            Value::Boolean(b) => write!(f, "{b}"),
+        }
     }
 }
 
 fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
+    c.name()
 }
 
 fn variability(v: Variability) -> &'static str {
