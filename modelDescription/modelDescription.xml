@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{807c72a0-055a-8169-a65c-2be59beac132}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{d277e3d7-db0a-8dc6-a982-1fdd3fefe3ae}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MaglevBridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -110,7 +110,7 @@
     </ScalarVariable>
     <!-- Index 9 -->
     <ScalarVariable name="train.cars" valueReference="8" description="Number of cars (cars x massesPerCar &lt;= vehicle slots)" causality="parameter" variability="fixed">
-      <Integer min="1" max="4" start="4"/>
+      <Integer min="1" max="8" start="4"/>
     </ScalarVariable>
     <!-- Index 10 -->
     <ScalarVariable name="train.massesPerCar" valueReference="9" description="Lumped masses per car: 2 (the paper) or 1" causality="parameter" variability="fixed">

@@ -282,7 +282,7 @@ fn build_table(slots: usize) -> Vec<Entry> {
     t.integer(
         "train.cars",
         1,
-        (slots / 2).max(1) as i32,
+        slots as i32,
         "Number of cars (cars x massesPerCar <= vehicle slots)",
         (|p| p.train.cars as i32, |p, v| p.train.cars = v as usize),
     );

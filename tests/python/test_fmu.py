@@ -164,3 +164,34 @@ def test_a_closed_gap_discards_the_step_and_keeps_the_last_good_state(fmu):
         slave.freeInstance()
     finally:
         shutil.rmtree(unzipped, ignore_errors=True)
+
+
+def test_more_masses_than_slots_is_refused_at_initialization(fmu):
+    from fmpy.fmi1 import FMICallException
+
+    md = read_model_description(fmu)
+    unzipped = extract(fmu)
+    try:
+        vrs = {v.name: v.valueReference for v in md.modelVariables}
+        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                          instanceName="too_long")
+        slave.instantiate()
+        slave.setInteger([vrs["train.cars"]], [8])  # 8 cars x 2 masses > 8 slots
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        with pytest.raises(FMICallException):
+            slave.exitInitializationMode()
+        slave.freeInstance()
+        # Eight one-mass cars fit the eight slots.
+        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                          instanceName="single")
+        slave.instantiate()
+        slave.setInteger([vrs["train.cars"], vrs["train.massesPerCar"]], [8, 1])
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+        slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
+        slave.terminate()
+        slave.freeInstance()
+    finally:
+        shutil.rmtree(unzipped, ignore_errors=True)
