@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{d277e3d7-db0a-8dc6-a982-1fdd3fefe3ae}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{90dd4dfd-933c-86b0-89c3-3667240ba7f6}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MaglevBridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -214,11 +214,11 @@
     </ScalarVariable>
     <!-- Index 35 -->
     <ScalarVariable name="track.minWavelength" valueReference="34" description="Shortest generated wavelength" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="1.0"/>
+      <Real unit="m" min="0.2" max="2000.0" start="1.0"/>
     </ScalarVariable>
     <!-- Index 36 -->
     <ScalarVariable name="track.maxWavelength" valueReference="35" description="Longest generated wavelength (more than minWavelength)" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" max="10000.0" start="100.0"/>
+      <Real unit="m" min="0.2" max="2000.0" start="100.0"/>
     </ScalarVariable>
     <!-- Index 37 -->
     <ScalarVariable name="ground.waveSpeed" valueReference="36" description="Apparent seismic wave speed c along the span" causality="parameter" variability="fixed">

@@ -180,6 +180,10 @@ impl std::error::Error for ParameterError {}
 
 /// Largest number of Galerkin modes accepted.
 pub const MAX_MODES: usize = 1024;
+/// Shortest rail wavelength accepted (m): bounds the profile's memory.
+pub const MIN_WAVELENGTH: f64 = 0.2;
+/// Longest rail wavelength accepted (m): bounds the profile's memory.
+pub const MAX_WAVELENGTH: f64 = 2000.0;
 /// Largest number of moving masses accepted.
 pub const MAX_MASSES: usize = 4096;
 
@@ -357,13 +361,20 @@ impl Parameters {
         positive("track.roughness", r.roughness)?;
         positive("track.lowCorner", r.low_corner)?;
         positive("track.highCorner", r.high_corner)?;
-        positive("track.minWavelength", r.min_wavelength)?;
-        positive("track.maxWavelength", r.max_wavelength)?;
-        if r.max_wavelength <= r.min_wavelength || r.max_wavelength > 1.0e4 {
+        // The profile has about 64 max(8 maxWavelength, 1000 m) / minWavelength grid points:
+        // these bounds keep it under 2^20 points (the default, 1 to 100 m, needs 2^13).
+        if !(r.min_wavelength.is_finite() && r.min_wavelength >= MIN_WAVELENGTH) {
+            return Err(ParameterError {
+                name: "track.minWavelength",
+                value: r.min_wavelength,
+                allowed: "[0.2, inf)",
+            });
+        }
+        if !(r.max_wavelength > r.min_wavelength && r.max_wavelength <= MAX_WAVELENGTH) {
             return Err(ParameterError {
                 name: "track.maxWavelength",
                 value: r.max_wavelength,
-                allowed: "(track.minWavelength, 10000]",
+                allowed: "(track.minWavelength, 2000]",
             });
         }
         positive("ground.waveSpeed", self.ground.wave_speed)?;

@@ -464,14 +464,14 @@ fn build_table(slots: usize) -> Vec<Entry> {
     t.real(
         "track.minWavelength",
         si::M,
-        Positive,
+        Within(crate::parameters::MIN_WAVELENGTH, crate::parameters::MAX_WAVELENGTH),
         "Shortest generated wavelength",
         (|p| p.track.min_wavelength, |p, v| p.track.min_wavelength = v),
     );
     t.real(
         "track.maxWavelength",
         si::M,
-        Within(0.0, 1.0e4),
+        Within(crate::parameters::MIN_WAVELENGTH, crate::parameters::MAX_WAVELENGTH),
         "Longest generated wavelength (more than minWavelength)",
         (|p| p.track.max_wavelength, |p, v| p.track.max_wavelength = v),
     );

@@ -4,6 +4,8 @@
 //! with gcc) that forwards every formatted message to a per-instance record list.
 #![allow(dead_code)]
 
+pub mod sequence;
+
 pub use fmi2_export::ffi::*;
 use libloading::Library;
 use maglev_bridge::models::maglev_bridge::{interface, DEFAULT_SLOTS};
@@ -14,6 +16,7 @@ use std::process::Command;
 use std::ptr;
 use std::sync::{Mutex, OnceLock};
 
+#[allow(unused_imports)]
 pub use fmu_model::{Causality, VarType, Variability, Variable};
 
 // ---------------------------------------------------------------------------------------------
@@ -46,14 +49,20 @@ pub fn unpacked() -> &'static Path {
     })
 }
 
-/// The FMU's shared library inside the unpacked FMU.
+/// The FMU's shared library inside the unpacked FMU; a child process started by a test gets
+/// the parent's library through `RELIABILITY_LIBRARY` (so it tests the very same binary).
 pub fn library_path() -> PathBuf {
-    unpacked().join("binaries/linux64/MaglevBridge.so")
+    match std::env::var_os("RELIABILITY_LIBRARY") {
+        Some(path) => PathBuf::from(path),
+        None => unpacked().join("binaries/linux64/MaglevBridge.so"),
+    }
 }
 
-/// `file:` URI of the unpacked FMU's resources folder.
+/// `file:` URI of the unpacked FMU's resources folder (next to the library's `binaries/`).
 pub fn resource_uri() -> CString {
-    CString::new(format!("file://{}", unpacked().join("resources").display())).unwrap()
+    let lib = library_path();
+    let root = lib.parent().and_then(Path::parent).and_then(Path::parent).unwrap();
+    CString::new(format!("file://{}", root.join("resources").display())).unwrap()
 }
 
 fn test_logger_path() -> &'static Path {
@@ -294,7 +303,12 @@ impl Inst {
 
     /// The last message logged with status fmi2Error or worse.
     pub fn last_error(&self) -> String {
-        self.log().iter().rev().find(|r| r.status >= fmi2Error.0).map(|r| r.message.clone()).unwrap_or_default()
+        self.log()
+            .iter()
+            .rev()
+            .find(|r| r.status >= fmi2Error.0)
+            .map(|r| r.message.clone())
+            .unwrap_or_default()
     }
 
     /// Asserts fmi2OK, showing the last error otherwise.
@@ -318,15 +332,18 @@ impl Inst {
 
     pub fn get_real(&self, r: u32) -> Result<f64, fmi2Status> {
         let mut x = f64::NAN;
-        match unsafe { (fmi().fmi2GetReal)(self.c, &r, 1, &mut x) } {
-            fmi2OK => Ok(x),
-            s => Err(s),
+        let status = unsafe { (fmi().fmi2GetReal)(self.c, &r, 1, &mut x) };
+        if status == fmi2OK {
+            Ok(x)
+        } else {
+            Err(status)
         }
     }
 
     #[track_caller]
     pub fn real(&self, name: &str) -> f64 {
-        self.get_real(vr(name)).unwrap_or_else(|s| panic!("fmi2GetReal({name}) = {s:?}: {}", self.last_error()))
+        self.get_real(vr(name))
+            .unwrap_or_else(|s| panic!("fmi2GetReal({name}) = {s:?}: {}", self.last_error()))
     }
 
     /// All Real variables' values, in value-reference order.
