@@ -1,0 +1,97 @@
+//! The two Rust importers run MaglevBridge.fmu (built here by fmu_build into a folder of the
+//! test's own) on a short scenario with a ground input and give the same bits; fmi-rs finds no
+//! problem in either model description; the two grids are the doubles they claim to be.
+
+use importers::{run, validate, Grid, Importer, InputTable, Scenario};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// MaglevBridge.fmu and GroundMotion.fmu, built once per test process.
+fn fmus() -> &'static PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("importers_fmus");
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("Cargo.toml");
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let status = Command::new(cargo)
+            .args(["run", "--release", "--quiet", "--manifest-path"])
+            .arg(&root)
+            .args(["-p", "fmu_build", "--", "--out"])
+            .arg(&out)
+            .status()
+            .unwrap();
+        assert!(status.success(), "fmu_build failed");
+        out
+    })
+}
+
+fn ground(t: f64) -> f64 {
+    0.05 * (-(t - 0.6f64).powi(2) / 0.1).exp() * (2.0 * std::f64::consts::PI * 2.4 * t).sin()
+}
+
+fn scenario(grid: Grid) -> Scenario {
+    let step = 0.005;
+    let rows =
+        (0..=200).map(|k| (grid.point(0.0, step, k), vec![ground(grid.point(0.0, step, k))])).collect();
+    Scenario {
+        fmu: fmus().join("MaglevBridge.fmu"),
+        start: 0.0,
+        stop: 1.0,
+        step,
+        parameters: vec![
+            ("train.entryTime".into(), "0.2".into()),
+            ("control.constraints".into(), "true".into()),
+        ],
+        input: InputTable { names: vec!["ground.displacementLeft".into()], rows },
+        outputs: None,
+        grid,
+    }
+}
+
+#[test]
+fn both_importers_give_the_same_bits_on_either_grid() {
+    for grid in [Grid::Product, Grid::Nanoseconds] {
+        let s = scenario(grid);
+        let a = run(Importer::Fmi, &s).unwrap();
+        let b = run(Importer::FmiRs, &s).unwrap();
+        assert_eq!(a.rows.len(), 201);
+        assert!(a.names.len() > 100, "every output: {}", a.names.len());
+        for ((ta, va), (tb, vb)) in a.rows.iter().zip(&b.rows) {
+            assert_eq!(ta.to_bits(), tb.to_bits());
+            for (name, (x, y)) in a.names.iter().zip(va.iter().zip(vb)) {
+                assert_eq!(x.to_bits(), y.to_bits(), "{name} at {ta} s ({grid:?}): fmi {x}, fmi-rs {y}");
+            }
+        }
+        let max = a.names.iter().position(|n| n == "train.maxAcceleration").unwrap();
+        assert!(a.rows.last().unwrap().1[max] > 0.0, "the train felt something");
+    }
+}
+
+#[test]
+fn fmi_rs_finds_no_problem_in_the_model_descriptions() {
+    for name in ["MaglevBridge.fmu", "GroundMotion.fmu"] {
+        assert_eq!(validate(&fmus().join(name)).unwrap(), Vec::<String>::new(), "{name}");
+    }
+}
+
+#[test]
+fn a_wrong_parameter_or_input_row_is_an_error() {
+    let mut s = scenario(Grid::Product);
+    s.parameters.push(("train.speed".into(), "fast".into()));
+    assert!(run(Importer::Fmi, &s).unwrap_err().contains("train.speed"));
+    let mut s = scenario(Grid::Product);
+    s.input.rows[3].0 += 0.001;
+    assert!(run(Importer::FmiRs, &s).unwrap_err().contains("row 4"));
+}
+
+#[test]
+fn the_grids_are_fmpys_and_libcosims_doubles() {
+    assert_eq!(Grid::Product.point(0.0, 0.005, 35), 35.0 * 0.005);
+    assert_eq!(Grid::Nanoseconds.point(0.0, 0.005, 35), 0.175);
+    assert_ne!(35.0 * 0.005, 0.175, "the two roundings differ first at k = 35");
+    let differ =
+        (0..=9280).filter(|&k| Grid::Product.point(0.0, 0.005, k) != Grid::Nanoseconds.point(0.0, 0.005, k));
+    assert_eq!(differ.count(), 1222);
+    assert_eq!(Grid::Nanoseconds.point(0.0, 0.005, 9280), 46.4);
+}
