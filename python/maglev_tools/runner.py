@@ -30,6 +30,7 @@ from fmpy.fmi2 import FMU2Slave
 from .records import Record
 
 STEP = 0.005
+FMI2_STATUS = {1: "warning", 2: "discard", 3: "error", 4: "fatal", 5: "pending"}  # FMICallException.status
 FMI2_LAST_SUCCESSFUL_TIME = 2  # fmi2StatusKind
 
 MAXIMA = ["train.maxAcceleration", "train.minGap", "train.maxGap", "train.maxControlEffort",
@@ -106,9 +107,12 @@ class Result:
 
 
 class FmuInstance:
-    """One FMU2Slave reused across cases (fmi2Reset between them)."""
+    """One FMU2Slave reused across cases (fmi2Reset between them).
 
-    def __init__(self, fmu_path=None, unzipdir=None, name="maglev"):
+    `logger`, when given, is called as logger(status, category, message) for each message the
+    FMU logs (status an int, fmi2OK = 0 ... fmi2Fatal = 4) instead of fmpy's printing."""
+
+    def __init__(self, fmu_path=None, unzipdir=None, name="maglev", logger=None):
         fmu_path = fmu_path or default_fmu_path()
         self._own_dir = unzipdir is None
         self.unzipdir = extract(fmu_path) if unzipdir is None else unzipdir
@@ -117,7 +121,8 @@ class FmuInstance:
         self.slave = FMU2Slave(guid=self.description.guid, unzipDirectory=self.unzipdir,
                                modelIdentifier=self.description.coSimulation.modelIdentifier,
                                instanceName=name)
-        self.slave.instantiate()
+        self._callbacks = _logging_callbacks(logger) if logger is not None else None
+        self.slave.instantiate(callbacks=self._callbacks)
         self._fresh = True
 
     def vr(self, names):
@@ -139,7 +144,27 @@ class FmuInstance:
         if groups["Boolean"][0]:
             self.slave.setBoolean(*groups["Boolean"])
 
-    def run(self, case: Case) -> Result:
+    def run(self, case: Case, capture_errors=False) -> Result:
+        """Runs `case`. A doStep that returns fmi2Discard or fmi2Error is always recorded in the
+        Result; with `capture_errors` so is a failure before the first step (a value refused by
+        fmi2SetReal/Integer/Boolean, an unknown name, fmi2ExitInitializationMode refusing the
+        parameters): status "error" (or "discard", "fatal" as the FMU answered), `values` empty,
+        `failed_at` None. Without it such a failure raises, as before."""
+        if not capture_errors:
+            return self._run_steps(case)
+        began = _time.perf_counter()
+        try:
+            return self._run_steps(case)
+        except (FMICallException, KeyError, ValueError, TypeError) as e:
+            if isinstance(e, FMICallException):
+                status = FMI2_STATUS.get(e.status, "error")
+            else:
+                status = "error"
+            message = str(e.args[0]) if isinstance(e, KeyError) and e.args else str(e)
+            return Result(tag=dict(case.tag), status=status, values={}, histories={}, message=message,
+                          failed_at=None, seconds=_time.perf_counter() - began)
+
+    def _run_steps(self, case: Case) -> Result:
         began = _time.perf_counter()
         if not self._fresh:
             self.slave.reset()
@@ -188,8 +213,13 @@ class FmuInstance:
                 if int_refs:
                     int_rows.append(s.getInteger(int_refs))
         names = MAXIMA + CALCULATED
-        values = dict(zip(names, s.getReal(self.vr(names))))
-        values.update(zip(INTEGER_OUTPUTS, s.getInteger(self.vr(INTEGER_OUTPUTS))))
+        try:
+            values = dict(zip(names, s.getReal(self.vr(names))))
+            values.update(zip(INTEGER_OUTPUTS, s.getInteger(self.vr(INTEGER_OUTPUTS))))
+        except FMICallException:
+            if status == "ok":
+                raise
+            values = {}  # fmi2Error / fmi2Fatal: the FMU need not answer any more
         histories = {"time": np.array(times)}
         table = np.array(rows, dtype=float).reshape(len(rows), len(hist_names))
         for j, n in enumerate(hist_names):
@@ -214,6 +244,34 @@ class FmuInstance:
 
     def __exit__(self, *exc):
         self.close()
+
+
+def _logging_callbacks(logger):
+    """fmi2CallbackFunctions whose logger calls logger(status, category, message); fmpy's
+    native proxy formats the variadic message first."""
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
+                           fmi2CallbackLoggerTYPE)
+
+    def log(component, instance_name, status, category, message):
+        try:
+            logger(int(status), (category or b"").decode("utf-8", "replace"),
+                   (message or b"").decode("utf-8", "replace"))
+        except Exception:  # noqa: BLE001 - never let a Python error cross the C boundary
+            pass
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(log)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    try:
+        from fmpy.logging import addLoggerProxy
+        from ctypes import byref
+
+        addLoggerProxy(byref(callbacks))
+    except Exception:  # noqa: BLE001 - without the proxy the message is the unformatted one
+        pass
+    return callbacks
 
 
 _worker = None
