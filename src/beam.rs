@@ -199,6 +199,32 @@ pub(crate) fn dot_pair(a: &[f64], b: &[f64], x: &[f64]) -> (f64, f64) {
     ((pa[0] + pa[1]) + (pa[2] + pa[3]) + ta, (pb[0] + pb[1]) + (pb[2] + pb[3]) + tb)
 }
 
+/// One pass over a mass's mode shapes `s`: returns (s.a, s.b) and subtracts `load` s from `rhs`.
+pub(crate) fn project_and_load(s: &[f64], a: &[f64], b: &[f64], rhs: &mut [f64], load: f64) -> (f64, f64) {
+    let n = s.len().min(a.len()).min(b.len()).min(rhs.len());
+    let (mut pa, mut pb) = ([0.0; 4], [0.0; 4]);
+    let blocks = n / 4 * 4;
+    for (((cs, ca), cb), cr) in s[..blocks]
+        .chunks_exact(4)
+        .zip(a[..blocks].chunks_exact(4))
+        .zip(b[..blocks].chunks_exact(4))
+        .zip(rhs[..blocks].chunks_exact_mut(4))
+    {
+        for i in 0..4 {
+            pa[i] += cs[i] * ca[i];
+            pb[i] += cs[i] * cb[i];
+            cr[i] -= load * cs[i];
+        }
+    }
+    let (mut ta, mut tb) = (0.0, 0.0);
+    for i in blocks..n {
+        ta += s[i] * a[i];
+        tb += s[i] * b[i];
+        rhs[i] -= load * s[i];
+    }
+    ((pa[0] + pa[1]) + (pa[2] + pa[3]) + ta, (pb[0] + pb[1]) + (pb[2] + pb[3]) + tb)
+}
+
 /// Dot product of two equal-length slices.
 ///
 /// Four independent partial sums let the compiler use SIMD: a plain fold is one dependent

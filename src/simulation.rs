@@ -18,7 +18,7 @@
 //! step when it is not a multiple, so any interval is reached exactly. A failed step leaves the
 //! state at the end of the last accepted step.
 
-use crate::beam::{dot, dot_pair, mode_shapes, SuspendedBeam};
+use crate::beam::{dot, dot_pair, mode_shapes, project_and_load, SuspendedBeam};
 use crate::controller::{ConstraintLimits, GapForecast, Rule};
 use crate::ground_motion::{GroundMotion, LinearInput};
 use crate::irregularity::RailProfile;
@@ -493,10 +493,17 @@ impl Simulation {
             // Predictor of the load: its value at t plus h times its rate, which the state gives.
             self.work.forces[k] = self.beam_load(s) + h * self.beam_load_rate(s);
         }
-        for k in 0..k_count {
+        let scale = 2.0 / self.beam.span;
+        {
+            // One pass per mass: the predictor's motion under it, and its load on the beam.
             let w = &mut self.work;
-            if w.on_bridge[k] {
-                w.predicted_motion[k] = dot_pair(&w.q_pred, &w.v_pred, &w.sines[k * n..(k + 1) * n]);
+            w.rhs.copy_from_slice(&w.base_rhs);
+            for k in 0..k_count {
+                if w.on_bridge[k] {
+                    let sines = &w.sines[k * n..(k + 1) * n];
+                    let load = scale * w.forces[k];
+                    w.predicted_motion[k] = project_and_load(sines, &w.q_pred, &w.v_pred, &mut w.rhs, load);
+                }
             }
         }
         self.work.next_masses.clone_from(&self.state.masses);
@@ -506,7 +513,6 @@ impl Simulation {
             max_gap: self.unit.nominal_gap + self.parameters.control.gap_band,
             braking: self.parameters.control.gap_braking_acceleration,
         });
-        let scale = 2.0 / self.beam.span;
         let mut residual = f64::INFINITY;
         let mut iterations = 0;
         let mut relaxation = 1.0;
@@ -515,17 +521,6 @@ impl Simulation {
             // Corrector, beam: exact solve of (D + C b b^T) q = rhs for the current mass forces.
             {
                 let w = &mut self.work;
-                if iterations == 1 {
-                    w.rhs.copy_from_slice(&w.base_rhs);
-                    for k in 0..k_count {
-                        if w.on_bridge[k] {
-                            let load = scale * w.forces[k];
-                            for (r, s) in w.rhs.iter_mut().zip(&w.sines[k * n..(k + 1) * n]) {
-                                *r -= load * s;
-                            }
-                        }
-                    }
-                }
                 w.q.copy_from_slice(&w.rhs);
                 for i in 0..n {
                     w.q[i] *= w.inverse[i];
