@@ -163,17 +163,39 @@ impl SuspendedBeam {
 
 /// sin(n theta) and (n pi / L) cos(n theta) for n = 1..N by the Chebyshev recurrence.
 ///
-/// One sine and one cosine per call instead of 2N: this is the inner loop of every step.
+/// One sine and one cosine per call instead of 2N: this is the inner loop of every step. The
+/// recurrence runs as four interleaved chains of step 4 theta, x_(n+4) = 2 cos(4 theta) x_n -
+/// x_(n-4), so that the four lanes are independent and the loop vectorises.
 pub(crate) fn mode_shapes(theta: f64, wavenumbers: &[f64], sines: &mut [f64], slopes: &mut [f64]) {
+    let n = sines.len().min(slopes.len()).min(wavenumbers.len());
     let (s1, c1) = theta.sin_cos();
-    let (mut s_prev, mut s) = (0.0, s1);
-    let (mut c_prev, mut c) = (1.0, c1);
-    let twice_cos = 2.0 * c1;
-    for ((sine, slope), k) in sines.iter_mut().zip(slopes.iter_mut()).zip(wavenumbers) {
-        *sine = s;
-        *slope = k * c;
-        (s_prev, s) = (s, twice_cos * s - s_prev);
-        (c_prev, c) = (c, twice_cos * c - c_prev);
+    let (mut s, mut c) = ([0.0, s1, 0.0, 0.0, 0.0], [1.0, c1, 0.0, 0.0, 0.0]);
+    for m in 2..=4 {
+        s[m] = 2.0 * c1 * s[m - 1] - s[m - 2];
+        c[m] = 2.0 * c1 * c[m - 1] - c[m - 2];
+    }
+    let twice = 2.0 * c[4];
+    // Lane j holds n = j + 1 (current) and n = j - 3 (previous): sin(-x) = -sin x, cos(-x) = cos x.
+    let (mut sine, mut sine_prev) = ([s[1], s[2], s[3], s[4]], [-s[3], -s[2], -s[1], -s[0]]);
+    let (mut cosine, mut cosine_prev) = ([c[1], c[2], c[3], c[4]], [c[3], c[2], c[1], c[0]]);
+    let blocks = n / 4 * 4;
+    for ((out_s, out_c), k) in sines[..blocks]
+        .chunks_exact_mut(4)
+        .zip(slopes[..blocks].chunks_exact_mut(4))
+        .zip(wavenumbers[..blocks].chunks_exact(4))
+    {
+        for i in 0..4 {
+            out_s[i] = sine[i];
+            out_c[i] = k[i] * cosine[i];
+            let next_s = twice * sine[i] - sine_prev[i];
+            let next_c = twice * cosine[i] - cosine_prev[i];
+            (sine_prev[i], sine[i]) = (sine[i], next_s);
+            (cosine_prev[i], cosine[i]) = (cosine[i], next_c);
+        }
+    }
+    for i in blocks..n {
+        sines[i] = sine[i - blocks];
+        slopes[i] = wavenumbers[i] * cosine[i - blocks];
     }
 }
 
@@ -241,4 +263,25 @@ pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
         }
     }
     (partial[0] + partial[1]) + (partial[2] + partial[3]) + tail
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn mode_shapes_are_sines_and_slopes() {
+        for modes in [1, 3, 4, 7, 16, 257] {
+            let wavenumbers: Vec<f64> = (1..=modes).map(|n| n as f64 * 0.1).collect();
+            let (mut s, mut c) = (vec![0.0; modes], vec![0.0; modes]);
+            for theta in [0.0, 0.3, 1.7, 3.1] {
+                super::mode_shapes(theta, &wavenumbers, &mut s, &mut c);
+                for n in 0..modes {
+                    let angle = (n + 1) as f64 * theta;
+                    assert!((s[n] - angle.sin()).abs() < 1e-12 * (n + 1) as f64, "{modes} {theta} {n}");
+                    assert!(
+                        (c[n] - wavenumbers[n] * angle.cos()).abs() < 1e-12 * (n + 1) as f64 * wavenumbers[n]
+                    );
+                }
+            }
+        }
+    }
 }
