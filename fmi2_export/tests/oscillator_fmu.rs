@@ -5,7 +5,7 @@
 #[allow(dead_code)]
 mod model;
 
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::ptr;
@@ -15,6 +15,9 @@ use fmi2_export::ffi::*;
 use fmi2_export::fmu_model::{package, Interface};
 use libloading::Library;
 use model::vr;
+
+#[path = "support/c_logger.rs"]
+mod c_logger;
 
 // ---------------------------------------------------------------------------------------------
 // Building and loading
@@ -64,21 +67,10 @@ fn library_path() -> &'static Path {
 fn test_logger_path() -> &'static Path {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
     PATH.get_or_init(|| {
-        let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("libtest_logger.so");
-        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/test_logger.c");
-        let status = Command::new("gcc")
-            .args(["-std=c11", "-Wall", "-Werror", "-shared", "-fPIC", "-o"])
-            .arg(&out)
-            .arg(&src)
-            .status()
-            .expect("gcc must be installed");
-        assert!(status.success());
-        out
+        c_logger::compile_test_logger(&PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("libtest_logger.so"))
     })
 }
 
-type Sink =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
 use std::ffi::c_int;
 
 macro_rules! fmi_api {
@@ -164,47 +156,7 @@ fn guid() -> String {
 // ---------------------------------------------------------------------------------------------
 // Logging
 
-/// One logger call.
-#[derive(Debug, Clone)]
-struct Record {
-    instance: String,
-    status: c_int,
-    category: String,
-    format: String,
-    message: String,
-}
-
-/// The environment the C test logger forwards to.
-#[repr(C)]
-struct Env {
-    sink: Sink,
-    records: *const Mutex<Vec<Record>>,
-}
-
-unsafe extern "C" fn sink(
-    ctx: *mut c_void,
-    instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    format: *const c_char,
-    message: *const c_char,
-) {
-    let text = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        }
-    };
-    let records = unsafe { &*(ctx as *const Mutex<Vec<Record>>) };
-    records.lock().unwrap().push(Record {
-        instance: text(instance),
-        status,
-        category: text(category),
-        format: text(format),
-        message: text(message),
-    });
-}
+use c_logger::{callbacks, Env, Record};
 
 /// One FMU instance with its own log.
 struct Inst {
@@ -212,18 +164,6 @@ struct Inst {
     records: Box<Mutex<Vec<Record>>>,
     _env: Box<Env>,
     _functions: Box<fmi2CallbackFunctions>,
-}
-
-fn callbacks(records: &Mutex<Vec<Record>>) -> (Box<Env>, Box<fmi2CallbackFunctions>) {
-    let env = Box::new(Env { sink, records });
-    let functions = Box::new(fmi2CallbackFunctions {
-        logger: Some(fmi().logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: &*env as *const Env as *mut c_void,
-    });
-    (env, functions)
 }
 
 impl Inst {
@@ -235,7 +175,7 @@ impl Inst {
         logging: bool,
     ) -> (Option<Inst>, Vec<Record>) {
         let records: Box<Mutex<Vec<Record>>> = Box::default();
-        let (env, functions) = callbacks(&records);
+        let (env, functions) = callbacks(&records, fmi().logger);
         let (name, guid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
         let res = resources.map(|r| CString::new(r).unwrap());
         let c = unsafe {

@@ -8,9 +8,12 @@ pub mod sequence;
 
 pub use fmi2_export::ffi::*;
 use libloading::Library;
+
+#[path = "../../../fmi2_export/tests/support/c_logger.rs"]
+mod c_logger;
 use maglev_bridge::models::maglev_bridge::{interface, DEFAULT_SLOTS};
 use std::collections::HashMap;
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_int, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::ptr;
@@ -68,17 +71,8 @@ pub fn resource_uri() -> CString {
 fn test_logger_path() -> &'static Path {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
     PATH.get_or_init(|| {
-        let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-            .join(format!("libreliability_logger-{}.so", std::process::id()));
-        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../fmi2_export/tests/test_logger.c");
-        let status = Command::new("gcc")
-            .args(["-std=c11", "-Wall", "-Werror", "-shared", "-fPIC", "-o"])
-            .arg(&out)
-            .arg(&src)
-            .status()
-            .expect("gcc must be installed");
-        assert!(status.success());
-        out
+        let name = format!("libreliability_logger-{}.so", std::process::id());
+        c_logger::compile_test_logger(&PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name))
     })
 }
 
@@ -164,50 +158,8 @@ pub fn vrs_of(t: VarType, c: Option<Causality>) -> Vec<u32> {
 // ---------------------------------------------------------------------------------------------
 // Logging
 
-/// One logger call.
-#[derive(Debug, Clone)]
-pub struct Record {
-    pub instance: String,
-    pub status: c_int,
-    pub category: String,
-    pub format: String,
-    pub message: String,
-}
-
-type Sink =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
-
-/// The environment the C test logger forwards to (layout of `env_t` in test_logger.c).
-#[repr(C)]
-struct Env {
-    sink: Sink,
-    records: *const Mutex<Vec<Record>>,
-}
-
-unsafe extern "C" fn sink(
-    ctx: *mut c_void,
-    instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    format: *const c_char,
-    message: *const c_char,
-) {
-    let text = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        }
-    };
-    let records = unsafe { &*(ctx as *const Mutex<Vec<Record>>) };
-    records.lock().unwrap().push(Record {
-        instance: text(instance),
-        status,
-        category: text(category),
-        format: text(format),
-        message: text(message),
-    });
-}
+pub use c_logger::Record;
+use c_logger::{callbacks, Env};
 
 // ---------------------------------------------------------------------------------------------
 // Instances
@@ -240,14 +192,7 @@ impl Inst {
         logging: bool,
     ) -> Instantiated {
         let records: Box<Mutex<Vec<Record>>> = Box::default();
-        let env = Box::new(Env { sink, records: &*records });
-        let functions = Box::new(fmi2CallbackFunctions {
-            logger: Some(fmi().logger),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: &*env as *const Env as *mut c_void,
-        });
+        let (env, functions) = callbacks(&records, fmi().logger);
         let name_c = name.map(|n| CString::new(n).unwrap());
         let guid_c = guid.map(|g| CString::new(g).unwrap());
         let c = unsafe {
