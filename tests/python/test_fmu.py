@@ -50,6 +50,14 @@ def test_a_ground_displacement_input_shakes_the_crossing(fmu, record):
     assert shaken["bridge.maxMidspanAcceleration"][-1] > still["bridge.maxMidspanAcceleration"][-1]
 
 
+@pytest.fixture
+def unpacked(fmu):
+    """The FMU's model description and an extracted copy of it, removed afterwards."""
+    unzipped = extract(fmu)
+    yield read_model_description(fmu), unzipped
+    shutil.rmtree(unzipped, ignore_errors=True)
+
+
 def _run(slave, vrs, ground, steps):
     rows = []
     for i in range(steps):
@@ -60,7 +68,7 @@ def _run(slave, vrs, ground, steps):
     return np.array(rows)
 
 
-def _slave(fmu, md, unzipped, name, speed):
+def _slave(md, unzipped, name, speed):
     vrs = {v.name: v.valueReference for v in md.modelVariables}
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
                       instanceName=name)
@@ -75,123 +83,107 @@ def _slave(fmu, md, unzipped, name, speed):
     return slave, vrs
 
 
-def test_two_instances_in_one_process_equal_one(fmu):
-    md = read_model_description(fmu)
-    unzipped = extract(fmu)
-    try:
-        def ground(t):
-            return 0.05 * np.sin(2 * np.pi * 0.8 * t)
+def test_two_instances_in_one_process_equal_one(unpacked):
+    md, unzipped = unpacked
+    def ground(t):
+        return 0.05 * np.sin(2 * np.pi * 0.8 * t)
 
-        alone, vrs = _slave(fmu, md, unzipped, "alone", 60.0)
-        solo = _run(alone, vrs, ground, 600)
-        alone.terminate()
-        alone.freeInstance()
-        first, _ = _slave(fmu, md, unzipped, "first", 60.0)
-        second, _ = _slave(fmu, md, unzipped, "second", 70.0)
-        rows_first, rows_second = [], []
-        for i in range(600):
-            t = i * STEP
-            for slave, rows, g in ((first, rows_first, ground(t)), (second, rows_second, -ground(t))):
-                slave.setReal([vrs["ground.displacementLeft"]], [g])
-                slave.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
-                rows.append(slave.getReal([vrs["vehicle[3].acceleration"], vrs["bridge.acceleration[10]"]]))
-        assert np.array_equal(np.array(rows_first), solo)
-        assert not np.array_equal(np.array(rows_second), solo)
-        for slave in (first, second):
-            slave.terminate()
-            slave.freeInstance()
-    finally:
-        shutil.rmtree(unzipped, ignore_errors=True)
+    alone, vrs = _slave(md, unzipped, "alone", 60.0)
+    solo = _run(alone, vrs, ground, 600)
+    alone.terminate()
+    alone.freeInstance()
+    first, _ = _slave(md, unzipped, "first", 60.0)
+    second, _ = _slave(md, unzipped, "second", 70.0)
+    rows_first, rows_second = [], []
+    for i in range(600):
+        t = i * STEP
+        for slave, rows, g in ((first, rows_first, ground(t)), (second, rows_second, -ground(t))):
+            slave.setReal([vrs["ground.displacementLeft"]], [g])
+            slave.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
+            rows.append(slave.getReal([vrs["vehicle[3].acceleration"], vrs["bridge.acceleration[10]"]]))
+    assert np.array_equal(np.array(rows_first), solo)
+    assert not np.array_equal(np.array(rows_second), solo)
+    for slave in (first, second):
+        slave.terminate()
+        slave.freeInstance()
 
 
-def test_input_derivatives_interpolate_within_a_step(fmu):
+def test_input_derivatives_interpolate_within_a_step(unpacked):
     """canInterpolateInputs: a value and a first derivative per 0.02 s step reproduce the run
     fed the same ramp at every 0.005 s internal step."""
-    md = read_model_description(fmu)
-    unzipped = extract(fmu)
-    try:
-        rate = 0.02  # m/s: a tower separating steadily (wave passage makes the right one lag)
-        coarse, vrs = _slave(fmu, md, unzipped, "coarse", 60.0)
-        fine, _ = _slave(fmu, md, unzipped, "fine", 60.0)
-        plain, _ = _slave(fmu, md, unzipped, "plain", 60.0)
-        left = vrs["ground.displacementLeft"]
-        out = [vrs["vehicle[1].acceleration"], vrs["bridge.acceleration[10]"], vrs["bridge.cableTensionIncrement"]]
-        for i in range(100):
-            t = i * 0.02
-            coarse.setReal([left], [rate * t])
-            coarse.setRealInputDerivatives([left], [1], [rate])
-            coarse.doStep(currentCommunicationPoint=t, communicationStepSize=0.02)
-            plain.setReal([left], [rate * t])
-            plain.doStep(currentCommunicationPoint=t, communicationStepSize=0.02)
-            for j in range(4):
-                tf = t + j * 0.005
-                fine.setReal([left], [rate * tf])
-                fine.setRealInputDerivatives([left], [1], [rate])
-                fine.doStep(currentCommunicationPoint=tf, communicationStepSize=0.005)
-        a, b, c = (np.array(s.getReal(out)) for s in (coarse, fine, plain))
-        assert np.allclose(a, b, rtol=1e-9, atol=1e-12), (a, b)
-        assert not np.allclose(a, c, rtol=1e-6), "the derivative had no effect"
-        for s in (coarse, fine, plain):
-            s.terminate()
-            s.freeInstance()
-    finally:
-        shutil.rmtree(unzipped, ignore_errors=True)
+    md, unzipped = unpacked
+    rate = 0.02  # m/s: a tower separating steadily (wave passage makes the right one lag)
+    coarse, vrs = _slave(md, unzipped, "coarse", 60.0)
+    fine, _ = _slave(md, unzipped, "fine", 60.0)
+    plain, _ = _slave(md, unzipped, "plain", 60.0)
+    left = vrs["ground.displacementLeft"]
+    out = [vrs["vehicle[1].acceleration"], vrs["bridge.acceleration[10]"], vrs["bridge.cableTensionIncrement"]]
+    for i in range(100):
+        t = i * 0.02
+        coarse.setReal([left], [rate * t])
+        coarse.setRealInputDerivatives([left], [1], [rate])
+        coarse.doStep(currentCommunicationPoint=t, communicationStepSize=0.02)
+        plain.setReal([left], [rate * t])
+        plain.doStep(currentCommunicationPoint=t, communicationStepSize=0.02)
+        for j in range(4):
+            tf = t + j * 0.005
+            fine.setReal([left], [rate * tf])
+            fine.setRealInputDerivatives([left], [1], [rate])
+            fine.doStep(currentCommunicationPoint=tf, communicationStepSize=0.005)
+    a, b, c = (np.array(s.getReal(out)) for s in (coarse, fine, plain))
+    assert np.allclose(a, b, rtol=1e-9, atol=1e-12), (a, b)
+    assert not np.allclose(a, c, rtol=1e-6), "the derivative had no effect"
+    for s in (coarse, fine, plain):
+        s.terminate()
+        s.freeInstance()
 
 
-def test_a_closed_gap_discards_the_step_and_keeps_the_last_good_state(fmu):
+def test_a_closed_gap_discards_the_step_and_keeps_the_last_good_state(unpacked):
     import ctypes
 
     from fmpy.fmi1 import FMICallException
     from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime
 
-    md = read_model_description(fmu)
-    unzipped = extract(fmu)
-    try:
-        slave, vrs = _slave(fmu, md, unzipped, "jolt", 60.0)
-        left = vrs["ground.displacementLeft"]
-        slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.5)
-        # A violent tower separation (40 m/s) slams the deck into the magnets.
-        slave.setRealInputDerivatives([left], [1], [40.0])
-        with pytest.raises(FMICallException) as failure:
-            slave.doStep(currentCommunicationPoint=0.5, communicationStepSize=1.0)
-        assert failure.value.status == fmi2Discard
-        reached = ctypes.c_double()
-        slave.fmi2GetRealStatus(slave.component, fmi2LastSuccessfulTime, ctypes.byref(reached))
-        assert 0.5 <= reached.value < 1.5
-        gaps = slave.getReal([vrs[f"vehicle[{k}].gap"] for k in range(1, 9)])
-        assert all(np.isfinite(gaps)) and min(gaps) > 0
-        slave.terminate()
-        slave.freeInstance()
-    finally:
-        shutil.rmtree(unzipped, ignore_errors=True)
+    md, unzipped = unpacked
+    slave, vrs = _slave(md, unzipped, "jolt", 60.0)
+    left = vrs["ground.displacementLeft"]
+    slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.5)
+    # A violent tower separation (40 m/s) slams the deck into the magnets.
+    slave.setRealInputDerivatives([left], [1], [40.0])
+    with pytest.raises(FMICallException) as failure:
+        slave.doStep(currentCommunicationPoint=0.5, communicationStepSize=1.0)
+    assert failure.value.status == fmi2Discard
+    reached = ctypes.c_double()
+    slave.fmi2GetRealStatus(slave.component, fmi2LastSuccessfulTime, ctypes.byref(reached))
+    assert 0.5 <= reached.value < 1.5
+    gaps = slave.getReal([vrs[f"vehicle[{k}].gap"] for k in range(1, 9)])
+    assert all(np.isfinite(gaps)) and min(gaps) > 0
+    slave.terminate()
+    slave.freeInstance()
 
 
-def test_more_masses_than_slots_is_refused_at_initialization(fmu):
+def test_more_masses_than_slots_is_refused_at_initialization(unpacked):
     from fmpy.fmi1 import FMICallException
 
-    md = read_model_description(fmu)
-    unzipped = extract(fmu)
-    try:
-        vrs = {v.name: v.valueReference for v in md.modelVariables}
-        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
-                          instanceName="too_long")
-        slave.instantiate()
-        slave.setInteger([vrs["train.cars"]], [8])  # 8 cars x 2 masses > 8 slots
-        slave.setupExperiment(startTime=0.0)
-        slave.enterInitializationMode()
-        with pytest.raises(FMICallException):
-            slave.exitInitializationMode()
-        slave.freeInstance()
-        # Eight one-mass cars fit the eight slots.
-        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
-                          instanceName="single")
-        slave.instantiate()
-        slave.setInteger([vrs["train.cars"], vrs["train.massesPerCar"]], [8, 1])
-        slave.setupExperiment(startTime=0.0)
-        slave.enterInitializationMode()
+    md, unzipped = unpacked
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName="too_long")
+    slave.instantiate()
+    slave.setInteger([vrs["train.cars"]], [8])  # 8 cars x 2 masses > 8 slots
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    with pytest.raises(FMICallException):
         slave.exitInitializationMode()
-        slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
-        slave.terminate()
-        slave.freeInstance()
-    finally:
-        shutil.rmtree(unzipped, ignore_errors=True)
+    slave.freeInstance()
+    # Eight one-mass cars fit the eight slots.
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName="single")
+    slave.instantiate()
+    slave.setInteger([vrs["train.cars"], vrs["train.massesPerCar"]], [8, 1])
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
+    slave.terminate()
+    slave.freeInstance()

@@ -79,25 +79,7 @@ impl Model {
     /// Finds the offset of track.minWavelength in serialized states: a state with a sentinel
     /// value, searched for its bytes (the layout before it has a fixed length in this model).
     pub unsafe fn locate(&mut self, f: &Functions, logger: fmi2CallbackLogger) {
-        let mut log: Box<Log> = Box::default();
-        let env = Box::new(Env { sink, log: &mut *log });
-        let functions = fmi2CallbackFunctions {
-            logger: Some(logger),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: &*env as *const Env as *mut c_void,
-        };
-        let c = (f.fmi2Instantiate)(
-            c"locate".as_ptr(),
-            fmi2CoSimulation,
-            self.guid.as_ptr(),
-            ptr::null(),
-            &functions,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
+        let (c, _keep) = housekeeping_instance(f, logger, c"locate", &self.guid);
         let sentinel = 0.987_654_321_012_345_f64;
         assert_eq!((f.fmi2SetReal)(c, &self.min_wavelength, 1, &sentinel), fmi2OK);
         let mut state: fmi2FMUstate = ptr::null_mut();
@@ -112,6 +94,31 @@ impl Model {
         self.min_wavelength_offset = b.windows(8).position(|w| w == pattern);
         assert!(self.min_wavelength_offset.is_some(), "track.minWavelength not found in a state");
     }
+}
+
+/// What a housekeeping instance's callbacks point to: keep it alive while the instance lives.
+type Callbacks = (Box<Log>, Box<Env>, Box<fmi2CallbackFunctions>);
+
+/// A quiet Co-Simulation instance for bookkeeping outside the fuzzed sequence.
+unsafe fn housekeeping_instance(
+    f: &Functions,
+    logger: fmi2CallbackLogger,
+    name: &CStr,
+    guid: &CStr,
+) -> (fmi2Component, Callbacks) {
+    let mut log: Box<Log> = Box::default();
+    let env = Box::new(Env { sink, log: &mut *log });
+    let functions = Box::new(fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: &*env as *const Env as *mut c_void,
+    });
+    let c =
+        (f.fmi2Instantiate)(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), &*functions, 0, 0);
+    assert!(!c.is_null());
+    (c, (log, env, functions))
 }
 
 /// Log records of one instance: (status, category, format, message).
@@ -558,25 +565,7 @@ pub unsafe fn run(
     }
     // Free the remaining FMU states through a fresh instance.
     if states.iter().any(|s| !s.1.is_null()) {
-        let mut log: Box<Log> = Box::default();
-        let env = Box::new(Env { sink, log: &mut *log });
-        let functions = fmi2CallbackFunctions {
-            logger: Some(logger),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: &*env as *const Env as *mut c_void,
-        };
-        let c = (f.fmi2Instantiate)(
-            c"cleanup".as_ptr(),
-            fmi2CoSimulation,
-            model.guid.as_ptr(),
-            ptr::null(),
-            &functions,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
+        let (c, _keep) = housekeeping_instance(f, logger, c"cleanup", &model.guid);
         for s in states.iter_mut().filter(|s| !s.1.is_null()) {
             assert_eq!((f.fmi2FreeFMUstate)(c, &mut s.1), fmi2OK);
         }
