@@ -12,11 +12,25 @@ cargo fmt --all --check
 cargo clippy --workspace --all-targets --release -- -D warnings
 cargo test --workspace --release
 cargo run --release -p fmu_build
-# A short, bounded fuzz pass of the C ABI (docs/RELIABILITY.md): libFuzzer with AddressSanitizer,
-# seeded by the committed corpus; new inputs go to a scratch folder, not into the repository.
+# A bounded fuzz pass of the C ABI (docs/RELIABILITY.md): libFuzzer with AddressSanitizer,
+# seeded by the committed corpus, with a fixed seed and number of runs so that a failure
+# reproduces with the same command. New inputs go to a scratch folder, not into the repository;
+# on a finding the log's report and the input (base64) are printed for a regression file.
 command -v cargo-fuzz >/dev/null || cargo install --quiet --locked cargo-fuzz@0.13.2
 scratch=$(mktemp -d)
-(cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run --release call_sequence "$scratch" corpus/call_sequence -- \
-    -max_total_time=30 -timeout=20 -max_len=4096 -print_final_stats=1 2>&1 | tail -n 12)
+mkdir "$scratch/new" "$scratch/findings"
+if ! (cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run --release call_sequence "$scratch/new" corpus/call_sequence -- \
+    -seed=20261213 -runs=1200 -timeout=20 -max_len=4096 -print_final_stats=1 \
+    -artifact_prefix="$scratch/findings/" >"$scratch/log" 2>&1); then
+    tail -n 40 "$scratch/log"
+    echo "fuzz pass failed; its report:"
+    grep -A1 'panicked at' "$scratch/log" || true
+    grep 'ERROR\|SUMMARY\|^error' "$scratch/log" || true
+    for finding in "$scratch"/findings/*; do
+        [ -e "$finding" ] && echo "finding $(basename "$finding") (base64):" && base64 -w0 "$finding" && echo
+    done
+    exit 1
+fi
+grep -v '^#[0-9]\|^\s*NEW_FUNC' "$scratch/log" | tail -n 8
 rm -rf "$scratch"
 python -m pytest -q tests/python

@@ -42,6 +42,14 @@ impl GroundMotion {
         GroundMotion { lag, start, left: LinearInput::default(), right: LinearInput::default(), history }
     }
 
+    /// Whether every number of the state (inputs, lag, history) is finite.
+    pub fn is_finite(&self) -> bool {
+        let inputs = [self.start, self.left.value, self.left.rate, self.right.value, self.right.rate];
+        inputs.iter().all(|x| x.is_finite())
+            && self.lag.is_none_or(f64::is_finite)
+            && self.history.iter().all(|(t, x)| t.is_finite() && x.is_finite())
+    }
+
     /// Sets the inputs for the interval starting at `start`.
     pub fn set_inputs(&mut self, start: f64, left: LinearInput, right: LinearInput) {
         self.start = start;

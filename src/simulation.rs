@@ -116,6 +116,25 @@ pub struct CrossingMaxima {
     pub max_beam_deflection: [f64; STATIONS],
 }
 
+impl CrossingMaxima {
+    /// Whether every number of the maxima is finite.
+    pub fn is_finite(&self) -> bool {
+        let scalars = [
+            self.max_acceleration,
+            self.min_gap,
+            self.max_gap,
+            self.max_control_effort,
+            self.max_actuator_effort,
+            self.max_levitation_effort,
+        ];
+        scalars
+            .iter()
+            .chain(&self.max_beam_acceleration)
+            .chain(&self.max_beam_deflection)
+            .all(|x| x.is_finite())
+    }
+}
+
 /// Everything that changes in time; with the parameters it restores a run bit for bit.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DynamicState {
@@ -336,12 +355,16 @@ impl Simulation {
             && s.qdd.len() == n
             && s.masses.len() == k
             && s.exceedances.len() == k
-            && s.time.is_finite();
+            && s.time.is_finite()
+            && s.q.iter().chain(&s.qd).chain(&s.qdd).all(|x| x.is_finite())
+            && s.masses.iter().all(MassState::is_finite)
+            && s.ground.is_finite()
+            && s.maxima.is_finite();
         if !consistent {
             return Err(ParameterError {
                 name: "state",
                 value: f64::NAN,
-                allowed: "a state of these parameters",
+                allowed: "a finite state of these parameters",
             });
         }
         sim.state = snapshot.state;
@@ -518,6 +541,9 @@ impl Simulation {
         let mut relaxation = 1.0;
         while iterations < solver.max_iterations {
             iterations += 1;
+            // Sum of the beam's modal displacements: non-finite if any of them is. The residual
+            // does not see the beam when no mass is on it, so huge ground inputs need this check.
+            let mut beam_sum = 0.0;
             // Corrector, beam: exact solve of (D + C b b^T) q = rhs for the current mass forces.
             {
                 let w = &mut self.work;
@@ -530,6 +556,7 @@ impl Simulation {
                     w.q[i] -= correction * w.cable_solve[i];
                     w.qdd[i] = (w.q[i] - w.q_pred[i]) / factors.displacement;
                     w.qd[i] = w.v_pred[i] + factors.velocity * w.qdd[i];
+                    beam_sum += w.q[i];
                 }
             }
             // Corrector, masses: one Newton step each against the new beam motion.
@@ -571,7 +598,7 @@ impl Simulation {
             for (r, u) in w.rhs.iter_mut().zip(&w.unbalanced) {
                 *r -= scale * relaxation * u;
             }
-            if !residual.is_finite() {
+            if !(residual.is_finite() && beam_sum.is_finite()) {
                 return Err(SolverError::NonFinite { time: t1 });
             }
             if residual <= solver.tolerance {

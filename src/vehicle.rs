@@ -72,6 +72,27 @@ pub struct MassState {
     pub gap_rate: f64,
 }
 
+impl MassState {
+    /// Whether every number of the state is finite.
+    pub fn is_finite(&self) -> bool {
+        [
+            self.displacement,
+            self.velocity,
+            self.acceleration,
+            self.error,
+            self.error_rate,
+            self.error_acceleration,
+            self.error_integral,
+            self.voltage_bias,
+            self.constraint_force,
+            self.gap,
+            self.gap_rate,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+    }
+}
+
 /// Guideway motion seen by a mass at the end of the step.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct GuidewayMotion {

@@ -3,6 +3,7 @@
 mod common;
 
 use common::{burst, linear, run_until, still};
+use maglev_bridge::simulation::DynamicState;
 use maglev_bridge::{LinearInput, Parameters, Simulation, Snapshot, SolverError};
 
 fn busy() -> Parameters {
@@ -104,4 +105,44 @@ fn bad_calls_and_failed_steps_keep_the_last_good_state() {
         let m = sim.mass(k);
         assert!(m.gap > 0.0 && m.acceleration.is_finite() && m.voltage.is_finite());
     }
+}
+
+#[test]
+fn an_overflowing_ground_input_fails_the_step_and_keeps_the_state() {
+    // Found by fuzzing: a ground rate of f64::MAX m/s overflows the support forcing to inf
+    // before the train is on the bridge, where the unbalanced forces alone stay zero.
+    let mut parameters = Parameters::mg1();
+    parameters.train.entry_time = 10.0;
+    let mut sim = Simulation::new(parameters).unwrap();
+    sim.advance(0.1, LinearInput::default(), LinearInput::default()).unwrap();
+    let before = sim.snapshot().state;
+    let huge = LinearInput { value: 0.0, rate: f64::MAX };
+    let error = sim.advance(0.05, huge, LinearInput::default()).unwrap_err();
+    assert!(matches!(error, SolverError::NonFinite { time } if (time - 0.105).abs() < 1e-12), "{error}");
+    let after = sim.snapshot().state;
+    assert!(after.time == before.time && after.q == before.q && after.qd == before.qd);
+    assert!(after.masses == before.masses && after.maxima == before.maxima);
+    // Given a sane input again, it continues from there.
+    sim.advance(0.05, LinearInput::default(), LinearInput::default()).unwrap();
+    assert!(sim.deflection_at(40.0).is_finite() && sim.acceleration_at(40.0).is_finite());
+}
+
+#[test]
+fn a_snapshot_with_a_non_finite_number_is_refused() {
+    let mut sim = Simulation::new(Parameters::mg1()).unwrap();
+    sim.advance(0.5, LinearInput::default(), LinearInput::default()).unwrap();
+    let good = sim.snapshot();
+    let spoilers: [fn(&mut DynamicState); 4] = [
+        |s| s.q[3] = f64::NAN,
+        |s| s.masses[2].error_integral = f64::INFINITY,
+        |s| s.maxima.max_beam_acceleration[7] = f64::INFINITY,
+        |s| s.ground.left.rate = f64::NEG_INFINITY,
+    ];
+    for spoil in spoilers {
+        let mut bad = good.clone();
+        spoil(&mut bad.state);
+        let Err(error) = Simulation::restore(bad) else { panic!("a spoilt snapshot was accepted") };
+        assert_eq!(error.name, "state");
+    }
+    assert!(Simulation::restore(good).is_ok());
 }

@@ -41,14 +41,12 @@ fn setup() -> &'static Setup {
     static SETUP: OnceLock<Setup> = OnceLock::new();
     SETUP.get_or_init(|| {
         let functions: sequence::Functions = fmi2_export::__fmi2_functions!((linked));
-        let mut model = sequence::Model::from_interface(&interface(DEFAULT_SLOTS).unwrap());
-        unsafe { model.locate(&functions, test_logger) };
+        let model = sequence::Model::from_interface(&interface(DEFAULT_SLOTS).unwrap());
         Setup { functions, model }
     })
 }
 
 fuzz_target!(|data: &[u8]| {
     let s = setup();
-    let known_bugs = std::env::var_os("FUZZ_KNOWN_BUGS").is_some();
-    unsafe { sequence::run(&s.functions, test_logger, &s.model, data, known_bugs) };
+    unsafe { sequence::run(&s.functions, test_logger, &s.model, data) };
 });

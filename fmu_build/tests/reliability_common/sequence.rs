@@ -11,9 +11,6 @@
 //!
 //! Bounds on work, not on correctness: step sizes are at most 2 s and `solver.timeStep` is not
 //! set below 1e-3 s, so one call costs at most a few thousand internal steps.
-//! Known issue excluded unless `known_bugs` is set: `track.minWavelength` below 0.05 m makes
-//! the rail profile allocate `8 maxWavelength / (minWavelength / 8)` points (the allocation
-//! aborts the process, or the profile gets 0 points and panics); see docs/RELIABILITY.md.
 #![allow(dead_code, clippy::missing_safety_doc)]
 
 use fmi2_export::ffi::*;
@@ -42,13 +39,15 @@ pub struct Model {
     pub inputs: Vec<u32>,
     /// A value reference beyond the table.
     pub unknown: u32,
-    pub min_wavelength: u32,
     pub time_step: u32,
-    /// Where track.minWavelength sits in a serialized state (found by [`Model::locate`]).
-    pub min_wavelength_offset: Option<usize>,
 }
 
 impl Model {
+    /// The name of the variable with value reference `r`, or "?".
+    fn name(&self, r: u32) -> &str {
+        self.variables.iter().find(|v| v.0 == r).map_or("?", |v| v.3.as_str())
+    }
+
     pub fn from_interface(iface: &fmu_model::Interface) -> Model {
         use fmu_model::Causality;
         let vars = iface.variables();
@@ -70,29 +69,8 @@ impl Model {
                 .map(|v| v.value_reference)
                 .collect(),
             unknown: vars.iter().map(|v| v.value_reference).max().unwrap() + 1,
-            min_wavelength: find("track.minWavelength"),
             time_step: find("solver.timeStep"),
-            min_wavelength_offset: None,
         }
-    }
-
-    /// Finds the offset of track.minWavelength in serialized states: a state with a sentinel
-    /// value, searched for its bytes (the layout before it has a fixed length in this model).
-    pub unsafe fn locate(&mut self, f: &Functions, logger: fmi2CallbackLogger) {
-        let (c, _keep) = housekeeping_instance(f, logger, c"locate", &self.guid);
-        let sentinel = 0.987_654_321_012_345_f64;
-        assert_eq!((f.fmi2SetReal)(c, &self.min_wavelength, 1, &sentinel), fmi2OK);
-        let mut state: fmi2FMUstate = ptr::null_mut();
-        assert_eq!((f.fmi2GetFMUstate)(c, &mut state), fmi2OK);
-        let mut n = 0;
-        assert_eq!((f.fmi2SerializedFMUstateSize)(c, state, &mut n), fmi2OK);
-        let mut b = vec![0u8; n];
-        assert_eq!((f.fmi2SerializeFMUstate)(c, state, b.as_mut_ptr().cast(), n), fmi2OK);
-        assert_eq!((f.fmi2FreeFMUstate)(c, &mut state), fmi2OK);
-        (f.fmi2FreeInstance)(c);
-        let pattern = sentinel.to_le_bytes();
-        self.min_wavelength_offset = b.windows(8).position(|w| w == pattern);
-        assert!(self.min_wavelength_offset.is_some(), "track.minWavelength not found in a state");
     }
 }
 
@@ -234,20 +212,15 @@ struct Slot {
     errors_muted: bool,
 }
 
-/// Runs the sequence `data` describes. `known_bugs` lets it set the values that trigger known
-/// model bugs (see the module comment).
-pub unsafe fn run(
-    f: &Functions,
-    logger: fmi2CallbackLogger,
-    model: &Model,
-    data: &[u8],
-    known_bugs: bool,
-) -> usize {
+/// Runs the sequence `data` describes and returns the number of calls made.
+pub unsafe fn run(f: &Functions, logger: fmi2CallbackLogger, model: &Model, data: &[u8]) -> usize {
     let mut input = Input::new(data);
     let mut slots: [Option<Slot>; 3] = [None, None, None];
     let mut states: [(Option<usize>, fmi2FMUstate); 4] = [(None, ptr::null_mut()); 4];
     let mut buffer: Vec<u8> = Vec::new();
     let mut calls = 0;
+    // SEQUENCE_TRACE=1 prints every call and its status to stderr (to read a fuzz finding).
+    let trace = std::env::var_os("SEQUENCE_TRACE").is_some();
     let pick_var = |input: &mut Input, t: Option<VarType>| -> u32 {
         let k = input.u8() as usize;
         if k >= 250 {
@@ -354,12 +327,14 @@ pub unsafe fn run(
                 let n = 1 + input.below(3);
                 let vrs: Vec<u32> = (0..n).map(|_| pick_var(&mut input, Some(VarType::Real))).collect();
                 let values: Vec<f64> = (0..n).map(|_| real_value(&mut input)).collect();
-                let skip = vrs.iter().zip(&values).any(|(r, x)| {
-                    (*r == model.time_step && (x.is_nan() || *x < 1e-3))
-                        || (!known_bugs && *r == model.min_wavelength && (x.is_nan() || *x < 0.05))
-                });
+                let skip =
+                    vrs.iter().zip(&values).any(|(r, x)| *r == model.time_step && (x.is_nan() || *x < 1e-3));
                 if skip {
                     continue;
+                }
+                if trace {
+                    let names: Vec<&str> = vrs.iter().map(|r| model.name(*r)).collect();
+                    eprintln!("  fmi2SetReal {names:?} = {values:?}");
                 }
                 (f.fmi2SetReal)(c, vrs.as_ptr(), n, values.as_ptr())
             }
@@ -394,6 +369,9 @@ pub unsafe fn run(
                     1 => f64::NAN,
                     _ => slot.time,
                 };
+                if trace {
+                    eprintln!("  fmi2DoStep t = {t}, h = {h}");
+                }
                 let st = (f.fmi2DoStep)(c, t, h, fmi2True);
                 if st == fmi2OK {
                     slot.time = t + h;
@@ -420,6 +398,9 @@ pub unsafe fn run(
                 let r = model.inputs[input.below(model.inputs.len())];
                 let order = [1, 1, 1, 0, 2, -1][input.below(6)];
                 let x = real_value(&mut input);
+                if trace {
+                    eprintln!("  fmi2SetRealInputDerivatives {} order {order} = {x}", model.name(r));
+                }
                 (f.fmi2SetRealInputDerivatives)(c, &r, 1, &order, &x)
             }
             17 => {
@@ -469,14 +450,11 @@ pub unsafe fn run(
                 // Deserialize the buffer, perhaps altered, perhaps with the checksum fixed.
                 let mut b = buffer.clone();
                 let edits = input.below(4);
-                // Lowest position an edit touched, or shifted (insert/truncate) from.
-                let mut lowest = usize::MAX;
                 for _ in 0..edits {
                     if b.is_empty() {
                         break;
                     }
                     let at = input.u32() as usize % b.len();
-                    lowest = lowest.min(at);
                     match input.below(4) {
                         0 => b[at] ^= input.u8(),
                         1 => b.truncate(at),
@@ -493,11 +471,6 @@ pub unsafe fn run(
                         h = h.wrapping_mul(0x0000_0100_0000_01b3);
                     }
                     b[n..].copy_from_slice(&h.to_le_bytes());
-                    // A forged checksum makes altered parameters reach the model: keep the
-                    // known rail-profile bug out unless asked for.
-                    if !known_bugs && model.min_wavelength_offset.is_none_or(|o| lowest < o + 8) {
-                        continue;
-                    }
                 }
                 let k = input.below(4);
                 if !states[k].1.is_null() {
@@ -553,6 +526,9 @@ pub unsafe fn run(
         };
         assert!((0..=4).contains(&status.0), "op {op}: status {status:?}");
         let log = &slot.log;
+        if trace {
+            eprintln!("instance {s}, op {op}: status {}, log {log:?}", status.0);
+        }
         check_log(log);
         if status == fmi2Error && !slot.errors_muted {
             assert!(log.iter().any(|r| r.0 == fmi2Error.0), "op {op}: fmi2Error without a message");
