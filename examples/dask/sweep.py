@@ -6,7 +6,8 @@ Without --scheduler it starts a local cluster of N worker processes (one thread 
 --threads) with the dashboard on --dashboard (default :8787); with --scheduler it connects to
 an existing cluster (its workers need this project's Python packages: docs/DASK.md). Results go
 to DIR/parts/*.parquet (default out/dask/<study name>); rerunning the same command resumes:
-the cases already in DIR are skipped. Ctrl-C writes the results received and stops.
+the cases already in DIR are skipped (--retry-failed runs the failed ones again). Ctrl-C writes
+the results received and stops.
 Plots: python examples/dask/plots.py DIR.
 """
 
@@ -29,6 +30,8 @@ def main(argv=None):
     p.add_argument("--dashboard", default=":8787", help="local cluster: dashboard address, or 'none'")
     p.add_argument("--fmu", default=None, help="MaglevBridge.fmu (default: the study's, else the project's)")
     p.add_argument("--limit", type=int, default=None, help="run at most N of the remaining cases")
+    p.add_argument("--retry-failed", action="store_true",
+                   help="run again the cases recorded as error or discard (e.g. after a lost worker)")
     p.add_argument("--dry-run", action="store_true", help="list the number of cases and stop")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = p.parse_args(argv)
@@ -41,7 +44,8 @@ def main(argv=None):
             return 0
         summary = run_study(study, out, scheduler=args.scheduler, workers=args.workers, threads=args.threads,
                             progress=not args.no_progress,
-                            dashboard=None if args.dashboard.lower() == "none" else args.dashboard, limit=args.limit)
+                            dashboard=None if args.dashboard.lower() == "none" else args.dashboard, limit=args.limit,
+                            retry_failed=args.retry_failed)
     except StudyError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

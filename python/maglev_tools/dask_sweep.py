@@ -624,12 +624,15 @@ def _dataset(out):
     return ds.dataset(files, format="parquet", schema=pa.unify_schemas(schemas, promote_options="permissive"))
 
 
-def completed_ids(out):
-    """Ids of the cases whose rows are in OUT/parts (whatever their status)."""
+def completed_ids(out, retry_failed=False):
+    """Ids of the cases whose rows are in OUT/parts (whatever their status); with
+    `retry_failed`, only those whose last row has status "ok" (the others run again)."""
     d = _dataset(out)
     if d is None:
         return set()
-    return set(d.to_table(columns=["case_id"]).column("case_id").to_pylist())
+    table = d.to_table(columns=["case_id", "status"])
+    last = dict(zip(table.column("case_id").to_pylist(), table.column("status").to_pylist()))
+    return {cid for cid, status in last.items() if status == "ok" or not retry_failed}
 
 
 def read_results(out, columns=None):
@@ -751,12 +754,14 @@ def local_cluster(workers=2, threads=1, dashboard=":8787", **kwargs):
 
 
 def run_study(study, out, client=None, scheduler=None, workers=2, threads=1, progress=True, limit=None,
-              dashboard=":8787", on_row=None, log=print) -> RunSummary:
+              dashboard=":8787", on_row=None, log=print, retry_failed=False) -> RunSummary:
     """Runs the cases of `study` (a Study or a TOML path) not yet in `out`.
 
     `client`: a distributed.Client to use; else `scheduler` (an address) to connect to; else a
     LocalCluster of `workers` x `threads` made and closed here. `limit` runs at most that many
-    of the remaining cases (a partial run). `on_row(row)` is called on the client for each
+    of the remaining cases (a partial run). `retry_failed` runs again the cases whose last row
+    is not "ok" (fmi2Error, fmi2Discard, a lost worker); their new rows supersede the old ones
+    in `read_results`. `on_row(row)` is called on the client for each
     result (raise KeyboardInterrupt there to interrupt). Ctrl-C writes the results received so
     far and cancels the rest; rerunning resumes."""
     from distributed import Client, as_completed
@@ -769,7 +774,7 @@ def run_study(study, out, client=None, scheduler=None, workers=2, threads=1, pro
     cases = expand(study, model, loaded)
     os.makedirs(out, exist_ok=True)
     _check_output(out, model)
-    done = completed_ids(out)
+    done = completed_ids(out, retry_failed=retry_failed)
     pending = [c for c in cases if c.id not in done]
     if limit is not None:
         pending = pending[:max(0, int(limit))]

@@ -191,6 +191,16 @@ def test_failing_cases_are_recorded_and_the_study_goes_on(fmu, client, tmp_path)
                                               shift=-40.0)).record
         direct = fresh.run(Case({"train.entryTime": 0.3}, start=0.0, stop=3.5, ground=record))
     assert rows[("ok", 1.0)]["train.maxAcceleration"] == direct["train.maxAcceleration"]
+    # A resume skips every recorded case; --retry-failed runs the five failures again, and their
+    # new rows (the same failures: they are deterministic) supersede the old ones.
+    again = study_file(tmp_path, "failing", body)
+    assert ds.run_study(again, out, client=client, progress=False, log=quiet).submitted == 0
+    retried = ds.run_study(again, out, client=client, progress=False, log=quiet, retry_failed=True)
+    assert retried.submitted == 5 and retried.statuses == {"discard": 1, "error": 4}
+    table = ds.read_results(out)
+    assert table.num_rows == 6 and sorted(table.column("status").to_pylist()) == sorted(
+        r["status"] for r in rows.values())
+    assert len(ds.completed_ids(out, retry_failed=True)) == 1
 
 
 def test_the_cli_stopped_by_ctrl_c_resumes_and_plots(fmu, tmp_path):
