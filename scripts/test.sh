@@ -12,6 +12,7 @@ cargo fmt --all --check
 cargo clippy --workspace --all-targets --release -- -D warnings
 cargo test --workspace --release
 cargo run --release -p fmu_build
+cargo run --release -p fmu_build -- --slots 16   # MaglevBridge-16.fmu, for tests/python/test_fmu.py
 # A bounded fuzz pass of the C ABI (docs/RELIABILITY.md): libFuzzer with AddressSanitizer,
 # seeded by the committed corpus, with a fixed seed and number of runs so that a failure
 # reproduces with the same command. New inputs go to a scratch folder, not into the repository;

@@ -187,3 +187,31 @@ def test_more_masses_than_slots_is_refused_at_initialization(unpacked):
     slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
     slave.terminate()
     slave.freeInstance()
+
+
+def test_a_sixteen_slot_build_carries_eight_cars(fmu):
+    """`fmu_build --slots 16` (scripts/test.sh builds it) for a train of 8 cars x 2 masses."""
+    import os
+
+    long_fmu = os.path.join(os.path.dirname(fmu), "MaglevBridge-16.fmu")
+    assert os.path.exists(long_fmu), f"{long_fmu} is missing: run `cargo run --release -p fmu_build -- --slots 16`"
+    out = subprocess.run(["fmpy", "validate", long_fmu], capture_output=True, text=True)
+    assert out.returncode == 0 and "No problems found" in out.stdout, out.stdout + out.stderr
+    md = read_model_description(long_fmu)
+    names = {v.name for v in md.modelVariables}
+    assert "vehicle[16].gap" in names and "vehicle[17].gap" not in names
+    assert md.guid != read_model_description(fmu).guid
+    # The paper's 4-car train gives the same outputs in both builds (the extra slots stay idle).
+    outputs = ["train.maxAcceleration", "train.minGap", "bridge.maxMidspanAcceleration"]
+    short = simulate_fmu(fmu, output=outputs, stop_time=6.0, start_values={"train.entryTime": 0.5})
+    same = simulate_fmu(long_fmu, output=outputs, stop_time=6.0, start_values={"train.entryTime": 0.5})
+    for name in outputs:
+        assert same[name][-1] == short[name][-1], name
+    # Eight cars: 16 masses cross, every gap stays open, the last mass leaves after the first.
+    gaps = [f"vehicle[{k}].gap" for k in range(1, 17)]
+    result = simulate_fmu(long_fmu, output=gaps + ["vehicle[16].position", "train.maxAcceleration"], stop_time=6.0,
+                          start_values={"train.cars": 8, "train.entryTime": 0.5})
+    assert result["vehicle[16].position"][-1] > 0  # the 16th mass is on the bridge by 6 s
+    for name in gaps:
+        assert np.all(np.isfinite(result[name])) and result[name].min() > 0, name
+    assert np.ptp(result["vehicle[16].gap"]) > 1e-4 and result["train.maxAcceleration"][-1] > 0.05
