@@ -21,7 +21,7 @@ command -v cargo-fuzz >/dev/null || cargo install --quiet --locked cargo-fuzz@0.
 scratch=$(mktemp -d)
 mkdir "$scratch/new" "$scratch/findings"
 if ! (cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run --release call_sequence "$scratch/new" corpus/call_sequence -- \
-    -seed=20261213 -runs=1200 -timeout=20 -max_len=4096 -print_final_stats=1 \
+    -seed=20261213 -runs=2000 -timeout=20 -max_len=4096 -print_final_stats=1 \
     -artifact_prefix="$scratch/findings/" >"$scratch/log" 2>&1); then
     tail -n 40 "$scratch/log"
     echo "fuzz pass failed; its report:"
