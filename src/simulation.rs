@@ -72,7 +72,9 @@ impl fmt::Display for SolverError {
             SolverError::GapClosed { time, mass, gap } => {
                 write!(f, "mass {} touched the guideway at t = {time} s (gap {gap:.4e} m)", mass + 1)
             }
-            SolverError::NonFinite { time } => write!(f, "non-finite value at t = {time} s"),
+            SolverError::NonFinite { time } => {
+                write!(f, "the solution became non-finite at t = {time} s (are the ground inputs or their rates huge?)")
+            }
             SolverError::InvalidInput(message) => f.write_str(message),
         }
     }
