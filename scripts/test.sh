@@ -13,25 +13,28 @@ cargo clippy --workspace --all-targets --release -- -D warnings
 cargo test --workspace --release
 cargo run --release -p fmu_build
 cargo run --release -p fmu_build -- --slots 16   # MaglevBridge-16.fmu, for tests/python/test_fmu.py
-# A bounded fuzz pass of the C ABI (docs/RELIABILITY.md): libFuzzer with AddressSanitizer,
-# seeded by the committed corpus, with a fixed seed and number of runs so that a failure
-# reproduces with the same command. New inputs go to a scratch folder, not into the repository;
-# on a finding the log's report and the input (base64) are printed for a regression file.
+# A bounded fuzz pass of the C ABI of each FMU (docs/RELIABILITY.md): libFuzzer with
+# AddressSanitizer, seeded by the committed corpus, with a fixed seed and number of runs so that
+# a failure reproduces with the same command. New inputs go to a scratch folder, not into the
+# repository; on a finding the log's report and the input (base64) are printed.
 command -v cargo-fuzz >/dev/null || cargo install --quiet --locked cargo-fuzz@0.13.2
-scratch=$(mktemp -d)
-mkdir "$scratch/new" "$scratch/findings"
-if ! (cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run --release call_sequence "$scratch/new" corpus/call_sequence -- \
-    -seed=20261213 -runs=2000 -timeout=20 -max_len=4096 -print_final_stats=1 \
-    -artifact_prefix="$scratch/findings/" >"$scratch/log" 2>&1); then
-    tail -n 40 "$scratch/log"
-    echo "fuzz pass failed; its report:"
-    grep -A1 'panicked at' "$scratch/log" || true
-    grep 'ERROR\|SUMMARY\|^error' "$scratch/log" || true
-    for finding in "$scratch"/findings/*; do
-        [ -e "$finding" ] && echo "finding $(basename "$finding") (base64):" && base64 -w0 "$finding" && echo
-    done
-    exit 1
-fi
-grep -v '^#[0-9]\|^\s*NEW_FUNC' "$scratch/log" | tail -n 8
-rm -rf "$scratch"
+for target in call_sequence ground_motion_sequence; do
+    scratch=$(mktemp -d)
+    mkdir "$scratch/new" "$scratch/findings"
+    if ! (cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run --release "$target" "$scratch/new" "corpus/$target" -- \
+        -seed=20261213 -runs=2000 -timeout=20 -max_len=4096 -print_final_stats=1 \
+        -artifact_prefix="$scratch/findings/" >"$scratch/log" 2>&1); then
+        tail -n 40 "$scratch/log"
+        echo "fuzz pass of $target failed; its report:"
+        grep -A1 'panicked at' "$scratch/log" || true
+        grep 'ERROR\|SUMMARY\|^error' "$scratch/log" || true
+        for finding in "$scratch"/findings/*; do
+            [ -e "$finding" ] && echo "finding $(basename "$finding") (base64):" && base64 -w0 "$finding" && echo
+        done
+        exit 1
+    fi
+    echo "fuzz pass of $target:"
+    grep -v '^#[0-9]\|^\s*NEW_FUNC' "$scratch/log" | tail -n 7
+    rm -rf "$scratch"
+done
 python -m pytest -q tests/python

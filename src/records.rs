@@ -66,7 +66,8 @@ pub fn read_peer(text: &str) -> Result<DisplacementRecord, RecordError> {
         });
     };
     let (count, dt) = header(lines[3])?;
-    let mut values = Vec::with_capacity(count);
+    // The header's count is not trusted for the allocation: a value takes at least 2 bytes.
+    let mut values = Vec::with_capacity(count.min(text.len() / 2));
     for (i, line) in lines.iter().enumerate().skip(4) {
         for word in line.split_whitespace() {
             let v: f64 = word.parse().map_err(|_| RecordError {
@@ -136,13 +137,15 @@ impl DisplacementRecord {
     /// the last after it (the ground at rest).
     pub fn at(&self, t: f64) -> f64 {
         let s = t / self.dt;
+        let last = self.values.len() - 1;
         if s.is_nan() || s <= 0.0 {
             return self.values[0];
         }
-        let i = s.floor() as usize;
-        if i + 1 >= self.values.len() {
-            return *self.values.last().unwrap();
+        // Compared as floats first: a huge t (or inf) saturates `as usize`, and i + 1 would wrap.
+        if s >= last as f64 {
+            return self.values[last];
         }
+        let i = s.floor() as usize;
         let f = s - i as f64;
         self.values[i] + f * (self.values[i + 1] - self.values[i])
     }
@@ -150,13 +153,39 @@ impl DisplacementRecord {
     /// Time derivative of `at` (m/s): the slope of the segment containing t.
     pub fn rate(&self, t: f64) -> f64 {
         let s = t / self.dt;
-        if s.is_nan() || s < 0.0 {
+        if s.is_nan() || s < 0.0 || s >= (self.values.len() - 1) as f64 {
             return 0.0;
         }
         let i = s.floor() as usize;
-        if i + 1 >= self.values.len() {
-            return 0.0;
-        }
         (self.values[i + 1] - self.values[i]) / self.dt
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interpolation_holds_the_ends_for_any_time() {
+        let record = DisplacementRecord { title: String::new(), dt: 0.01, values: vec![0.0, 1.0, 3.0] };
+        assert_eq!(record.at(0.005), 0.5);
+        assert_eq!(record.rate(0.015), 200.0);
+        // Found by the GroundMotion sequence test: t / dt = inf saturated `as usize` and the
+        // bound check wrapped, indexing values[usize::MAX].
+        for t in [0.02, 0.025, 1e9, 1e300, f64::MAX, f64::INFINITY] {
+            assert_eq!(record.at(t), 3.0, "{t}");
+            assert_eq!(record.rate(t), 0.0, "{t}");
+        }
+        for t in [-1.0, f64::NEG_INFINITY, f64::NAN] {
+            assert_eq!(record.at(t), 0.0, "{t}");
+            assert_eq!(record.rate(t), 0.0, "{t}");
+        }
+    }
+
+    #[test]
+    fn a_header_promising_more_points_than_the_file_holds_is_an_error() {
+        let text = "PEER\nTITLE\nACCELERATION TIME SERIES IN UNITS OF G\nNPTS= 1000000000000000, DT= .0050 SEC\n0.1 0.2\n";
+        let error = read_peer(text).unwrap_err();
+        assert!(error.message.contains("header promises"), "{error}");
     }
 }

@@ -8,6 +8,7 @@
 
 use libfuzzer_sys::fuzz_target;
 use maglev_bridge::models::maglev_bridge::{interface, MaglevBridge, DEFAULT_SLOTS};
+use std::ffi::CString;
 use std::sync::OnceLock;
 
 fmi2_export::export_fmi2!(MaglevBridge<DEFAULT_SLOTS>);
@@ -41,7 +42,8 @@ fn setup() -> &'static Setup {
     static SETUP: OnceLock<Setup> = OnceLock::new();
     SETUP.get_or_init(|| {
         let functions: sequence::Functions = fmi2_export::__fmi2_functions!((linked));
-        let model = sequence::Model::from_interface(&interface(DEFAULT_SLOTS).unwrap());
+        let resources = CString::new(concat!("file://", env!("CARGO_MANIFEST_DIR"), "/../data")).unwrap();
+        let model = sequence::Model::from_interface(&interface(DEFAULT_SLOTS).unwrap(), resources);
         Setup { functions, model }
     })
 }

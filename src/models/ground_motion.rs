@@ -48,6 +48,45 @@ impl Default for Settings {
     }
 }
 
+impl Settings {
+    /// The settings' values as they go in, checked against the variables' ranges.
+    fn check(&self) -> Result<(), ModelError> {
+        check_record(self.record)?;
+        check_finite("record.scale", self.scale)?;
+        check_finite("record.timeShift", self.time_shift)?;
+        check_positive("bridge.span", self.span)?;
+        check_positive("ground.waveSpeed", self.wave_speed)?;
+        Ok(())
+    }
+}
+
+fn check_record(number: i32) -> Result<(), ModelError> {
+    if (1..=RECORDS.len() as i32).contains(&number) {
+        Ok(())
+    } else {
+        Err(ModelError::new(format!(
+            "record.number = {number} is outside the allowed range [1, {}]",
+            RECORDS.len()
+        )))
+    }
+}
+
+fn check_finite(name: &str, value: f64) -> Result<f64, ModelError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ModelError::new(format!("{name} = {value} is not finite")))
+    }
+}
+
+fn check_positive(name: &str, value: f64) -> Result<f64, ModelError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ModelError::new(format!("{name} = {value} is outside the allowed range (0, inf)")))
+    }
+}
+
 /// The GroundMotion FMU model.
 #[derive(Clone, Debug)]
 pub struct GroundMotion {
@@ -185,26 +224,12 @@ impl Model for GroundMotion {
         if self.record.is_some() {
             return Err(ModelError::new("parameters are fixed after initialization"));
         }
-        let positive = |name: &str| {
-            if value.is_finite() && value > 0.0 {
-                Ok(value)
-            } else {
-                Err(ModelError::new(format!("{name} = {value} is outside the allowed range (0, inf)")))
-            }
-        };
-        let finite = |name: &str| {
-            if value.is_finite() {
-                Ok(value)
-            } else {
-                Err(ModelError::new(format!("{name} = {value} is not finite")))
-            }
-        };
         let s = &mut self.settings;
         match vr {
-            vr::SCALE => s.scale = finite("record.scale")?,
-            vr::SHIFT => s.time_shift = finite("record.timeShift")?,
-            vr::SPAN => s.span = positive("bridge.span")?,
-            vr::WAVE_SPEED => s.wave_speed = positive("ground.waveSpeed")?,
+            vr::SCALE => s.scale = check_finite("record.scale", value)?,
+            vr::SHIFT => s.time_shift = check_finite("record.timeShift", value)?,
+            vr::SPAN => s.span = check_positive("bridge.span", value)?,
+            vr::WAVE_SPEED => s.wave_speed = check_positive("ground.waveSpeed", value)?,
             _ => return Err(ModelError::new(format!("value reference {vr} cannot be set"))),
         }
         Ok(())
@@ -221,11 +246,7 @@ impl Model for GroundMotion {
         if vr != vr::NUMBER || self.record.is_some() {
             return Err(ModelError::new(format!("value reference {vr} cannot be set now")));
         }
-        if !(1..=RECORDS.len() as i32).contains(&value) {
-            return Err(ModelError::new(format!(
-                "record.number = {value} is outside the allowed range [1, 3]"
-            )));
-        }
+        check_record(value)?;
         self.settings.record = value;
         Ok(())
     }
@@ -266,6 +287,10 @@ impl Model for GroundMotion {
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let (settings, time, loaded): (Settings, f64, bool) = decode_state(1, bytes)?;
+        // A state is checked like values set one by one: its checksum guards against damage, not
+        // against a state written by hand.
+        settings.check()?;
+        check_finite("time", time)?;
         let mut restored = GroundMotion { resources: self.resources.clone(), settings, record: None, time };
         if loaded {
             restored.record = Some(restored.load()?);
@@ -278,4 +303,43 @@ impl Model for GroundMotion {
 /// The interface of the GroundMotion FMU (it has no slots).
 pub fn interface(_slots: usize) -> Result<fmu_model::Interface, fmu_model::TableError> {
     fmu_model::Interface::of::<GroundMotion>()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn data() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("data")
+    }
+
+    #[test]
+    fn a_state_with_values_outside_the_ranges_is_refused() {
+        let mut model = GroundMotion::instantiate(Some(&data())).unwrap();
+        model.exit_initialization().unwrap();
+        let good = model.state_bytes().unwrap();
+        let spoilt = [
+            Settings { record: 0, ..Settings::default() },
+            Settings { record: 4, ..Settings::default() },
+            Settings { scale: f64::NAN, ..Settings::default() },
+            Settings { span: -80.0, ..Settings::default() },
+            Settings { wave_speed: 0.0, ..Settings::default() },
+        ];
+        for settings in spoilt {
+            for loaded in [false, true] {
+                // Before this check record.number = 0 indexed RECORDS[-1] and panicked.
+                let bytes = encode_state(1, &(&settings, 0.0, loaded)).unwrap();
+                let error = model.restore_state(&bytes).unwrap_err();
+                assert!(
+                    error.to_string().contains("outside the allowed range")
+                        || error.to_string().contains("not finite")
+                );
+            }
+        }
+        let bytes = encode_state(1, &(&Settings::default(), f64::INFINITY, true)).unwrap();
+        assert!(model.restore_state(&bytes).is_err());
+        // The refusals left the model as it was.
+        assert_eq!(model.state_bytes().unwrap(), good);
+        model.restore_state(&good).unwrap();
+    }
 }

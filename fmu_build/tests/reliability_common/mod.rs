@@ -1,7 +1,8 @@
-//! Shared harness of the `reliability_*` tests: builds MaglevBridge.fmu with `fmu_build` (so the
-//! tested library is never stale), unpacks its shared library and drives it through the C ABI
-//! with `libloading`, logging through a C logger (`fmi2_export/tests/test_logger.c`, compiled
-//! with gcc) that forwards every formatted message to a per-instance record list.
+//! Shared harness of the `reliability_*` tests: builds MaglevBridge.fmu and GroundMotion.fmu with
+//! `fmu_build` (so the tested library is never stale), unpacks them and drives their shared
+//! libraries through the C ABI with `libloading`, logging through a C logger
+//! (`fmi2_export/tests/test_logger.c`, compiled with gcc) that forwards every formatted message
+//! to a per-instance record list.
 #![allow(dead_code)]
 
 pub mod sequence;
@@ -39,17 +40,31 @@ pub fn unpacked() -> &'static Path {
         std::fs::create_dir_all(&out).unwrap();
         let status = Command::new(env!("CARGO_BIN_EXE_fmu_build")).arg("--out").arg(&out).status().unwrap();
         assert!(status.success(), "fmu_build failed");
-        let dir = out.join("unpacked");
-        let status = Command::new("unzip")
-            .arg("-q")
-            .arg(out.join("MaglevBridge.fmu"))
-            .arg("-d")
-            .arg(&dir)
-            .status()
-            .expect("unzip must be installed");
-        assert!(status.success());
-        dir
+        for (fmu, folder) in
+            [("MaglevBridge.fmu", "unpacked"), ("GroundMotion.fmu", "unpacked-ground-motion")]
+        {
+            let status = Command::new("unzip")
+                .arg("-q")
+                .arg(out.join(fmu))
+                .arg("-d")
+                .arg(out.join(folder))
+                .status()
+                .expect("unzip must be installed");
+            assert!(status.success());
+        }
+        out.join("unpacked")
     })
+}
+
+/// The unpacked GroundMotion.fmu, built by the same `fmu_build` run as [`unpacked`].
+pub fn ground_motion_unpacked() -> PathBuf {
+    unpacked().parent().unwrap().join("unpacked-ground-motion")
+}
+
+/// GroundMotion.fmu's library (once per process).
+pub fn ground_motion_fmi() -> &'static Fmi {
+    static FMI: OnceLock<Fmi> = OnceLock::new();
+    FMI.get_or_init(|| Fmi::load(&ground_motion_unpacked().join("binaries/linux64/GroundMotion.so")))
 }
 
 /// The FMU's shared library inside the unpacked FMU; a child process started by a test gets
@@ -65,7 +80,12 @@ pub fn library_path() -> PathBuf {
 pub fn resource_uri() -> CString {
     let lib = library_path();
     let root = lib.parent().and_then(Path::parent).and_then(Path::parent).unwrap();
-    CString::new(format!("file://{}", root.join("resources").display())).unwrap()
+    folder_uri(&root.join("resources"))
+}
+
+/// `file:` URI of a folder.
+pub fn folder_uri(folder: &Path) -> CString {
+    CString::new(format!("file://{}", folder.display())).unwrap()
 }
 
 fn test_logger_path() -> &'static Path {

@@ -4,7 +4,7 @@
 //! the cargo-fuzz target (`fuzz/fuzz_targets/call_sequence.rs`, libFuzzer chooses the bytes)
 //! and the seeded CI test (`fmu_build/tests/reliability_random.rs`, SplitMix64 chooses them).
 //!
-//! Invariants: nothing crashes or hangs; every status is fmi2OK..fmi2Fatal and never
+//! Invariants: nothing crashes, hangs or panics (a panic the layer caught is logged); every status is fmi2OK..fmi2Fatal and never
 //! fmi2Pending; fmi2Instantiate with valid arguments never fails; every log record has format
 //! "%s", a declared category and a status matching it; an fmi2Error is always logged (unless the
 //! sequence switched logStatusError off); after an fmi2OK step every Real output is finite.
@@ -39,7 +39,10 @@ pub struct Model {
     pub inputs: Vec<u32>,
     /// A value reference beyond the table.
     pub unknown: u32,
-    pub time_step: u32,
+    /// `solver.timeStep`, if the model has one (kept at 1e-3 s or more: bounded work per call).
+    pub time_step: Option<u32>,
+    /// A valid `file:` URI of the model's resources folder.
+    pub resources: CString,
 }
 
 impl Model {
@@ -48,10 +51,11 @@ impl Model {
         self.variables.iter().find(|v| v.0 == r).map_or("?", |v| v.3.as_str())
     }
 
-    pub fn from_interface(iface: &fmu_model::Interface) -> Model {
+    /// The model of `iface`, instantiated with the resources folder `resources` (a `file:` URI).
+    pub fn from_interface(iface: &fmu_model::Interface, resources: CString) -> Model {
         use fmu_model::Causality;
         let vars = iface.variables();
-        let find = |n: &str| vars.iter().find(|v| v.name == n).unwrap().value_reference;
+        let find = |n: &str| vars.iter().find(|v| v.name == n).map(|v| v.value_reference);
         Model {
             guid: CString::new(iface.guid()).unwrap(),
             variables: vars
@@ -70,6 +74,7 @@ impl Model {
                 .collect(),
             unknown: vars.iter().map(|v| v.value_reference).max().unwrap() + 1,
             time_step: find("solver.timeStep"),
+            resources,
         }
     }
 }
@@ -226,12 +231,16 @@ pub unsafe fn run(f: &Functions, logger: fmi2CallbackLogger, model: &Model, data
         if k >= 250 {
             return [model.unknown, model.unknown + 7, u32::MAX, 0][(k - 250) & 3];
         }
-        let candidates: Vec<u32> = model
+        let mut candidates: Vec<u32> = model
             .variables
             .iter()
             .filter(|v| t.is_none_or(|t| v.1 == t) || k.is_multiple_of(16))
             .map(|v| v.0)
             .collect();
+        if candidates.is_empty() {
+            // A model without a variable of that type (GroundMotion has no Boolean).
+            candidates = model.variables.iter().map(|v| v.0).collect();
+        }
         candidates[k % candidates.len()]
     };
     let real_value = |input: &mut Input| -> f64 {
@@ -268,7 +277,11 @@ pub unsafe fn run(f: &Functions, logger: fmi2CallbackLogger, model: &Model, data
             };
             let fmu_type = if mode & 0xc0 == 0xc0 { fmi2ModelExchange } else { fmi2CoSimulation };
             let name = if mode & 0x0c == 0x0c { c"" } else { c"fuzz" };
-            let resources = if mode & 2 == 2 { c"file:///nonexistent/resources" } else { c"http://x/" };
+            let resources = match mode & 6 {
+                2 | 6 => model.resources.as_c_str(),
+                4 => c"file:///nonexistent/resources",
+                _ => c"http://x/",
+            };
             let c = (f.fmi2Instantiate)(
                 name.as_ptr(),
                 fmu_type,
@@ -327,8 +340,10 @@ pub unsafe fn run(f: &Functions, logger: fmi2CallbackLogger, model: &Model, data
                 let n = 1 + input.below(3);
                 let vrs: Vec<u32> = (0..n).map(|_| pick_var(&mut input, Some(VarType::Real))).collect();
                 let values: Vec<f64> = (0..n).map(|_| real_value(&mut input)).collect();
-                let skip =
-                    vrs.iter().zip(&values).any(|(r, x)| *r == model.time_step && (x.is_nan() || *x < 1e-3));
+                let skip = vrs
+                    .iter()
+                    .zip(&values)
+                    .any(|(r, x)| Some(*r) == model.time_step && (x.is_nan() || *x < 1e-3));
                 if skip {
                     continue;
                 }
@@ -395,6 +410,9 @@ pub unsafe fn run(f: &Functions, logger: fmi2CallbackLogger, model: &Model, data
                 st
             }
             16 => {
+                if model.inputs.is_empty() {
+                    continue;
+                }
                 let r = model.inputs[input.below(model.inputs.len())];
                 let order = [1, 1, 1, 0, 2, -1][input.below(6)];
                 let x = real_value(&mut input);
@@ -557,6 +575,8 @@ fn check_log(log: &Log) {
         assert!(known, "undeclared category {category}");
         assert!((0..=4).contains(status));
         assert!(!message.is_empty());
+        // The layer turns a panic into fmi2Error; for these models a panic is still a bug.
+        assert!(!message.contains("panic in model code"), "{message}");
         if category == "logStatusError" {
             assert_eq!(*status, fmi2Error.0, "{message}");
         }
