@@ -1,51 +1,14 @@
 //! libFuzzer target: random FMI 2.0 call sequences through the C ABI of GroundMotion, the way
-//! `call_sequence.rs` does it for MaglevBridge (the same interpreter; the same one-line export
-//! as `fmus/ground_motion/src/lib.rs`; the records of `data/` as its resources).
+//! `call_sequence.rs` does it for MaglevBridge (the same interpreter, `harness.rs`; the same
+//! one-line export as `fmus/ground_motion/src/lib.rs`; the records of `data/` as its resources).
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
 use maglev_bridge::models::ground_motion::{interface, GroundMotion};
-use std::ffi::CString;
-use std::sync::OnceLock;
 
 fmi2_export::export_fmi2!(GroundMotion);
 
-#[path = "../../fmu_build/tests/reliability_common/sequence.rs"]
-mod sequence;
-
-extern "C" {
-    fn test_logger(
-        env: *mut std::ffi::c_void,
-        instance: *const std::ffi::c_char,
-        status: fmi2_export::ffi::fmi2Status,
-        category: *const std::ffi::c_char,
-        format: *const std::ffi::c_char,
-        ...
-    );
+fn model_interface() -> fmu_model::Interface {
+    interface(0).unwrap()
 }
 
-macro_rules! linked {
-    (() $( $name:ident ( $( $arg:ident : $argty:ty ),* ) -> $ret:ty ; )*) => {
-        sequence::Functions { $( $name, )* }
-    };
-}
-
-struct Setup {
-    functions: sequence::Functions,
-    model: sequence::Model,
-}
-
-fn setup() -> &'static Setup {
-    static SETUP: OnceLock<Setup> = OnceLock::new();
-    SETUP.get_or_init(|| {
-        let functions: sequence::Functions = fmi2_export::__fmi2_functions!((linked));
-        let resources = CString::new(concat!("file://", env!("CARGO_MANIFEST_DIR"), "/../data")).unwrap();
-        let model = sequence::Model::from_interface(&interface(0).unwrap(), resources);
-        Setup { functions, model }
-    })
-}
-
-fuzz_target!(|data: &[u8]| {
-    let s = setup();
-    unsafe { sequence::run(&s.functions, test_logger, &s.model, data) };
-});
+include!("harness.rs");
