@@ -1,12 +1,15 @@
 // The part of a fuzz target that does not depend on the model: included (`include!`) by each
 // target after its `export_fmi2!` line and its `model_interface()`. It links the exported C
 // functions, the C test logger (fuzz/build.rs) and the sequence interpreter of
-// `fmu_build/tests/reliability_common/sequence.rs`, and hands every input to that interpreter.
+// `fmu_build/tests/reliability_common/sequence.rs` (with the logger records of
+// `fmi2_export/tests/support/c_logger.rs`), and hands every input to that interpreter.
 
 use libfuzzer_sys::fuzz_target;
 use std::ffi::CString;
 use std::sync::OnceLock;
 
+#[path = "../../fmi2_export/tests/support/c_logger.rs"]
+mod c_logger;
 #[path = "../../fmu_build/tests/reliability_common/sequence.rs"]
 mod sequence;
 

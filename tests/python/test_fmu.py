@@ -1,5 +1,6 @@
 """MaglevBridge.fmu in fmpy: validation, the default experiment, a ground input, two instances."""
 
+import os
 import shutil
 import subprocess
 
@@ -191,8 +192,6 @@ def test_more_masses_than_slots_is_refused_at_initialization(unpacked):
 
 def test_a_sixteen_slot_build_carries_eight_cars(fmu):
     """`fmu_build --slots 16` (scripts/test.sh builds it) for a train of 8 cars x 2 masses."""
-    import os
-
     long_fmu = os.path.join(os.path.dirname(fmu), "MaglevBridge-16.fmu")
     assert os.path.exists(long_fmu), f"{long_fmu} is missing: run `cargo run --release -p fmu_build -- --slots 16`"
     out = subprocess.run(["fmpy", "validate", long_fmu], capture_output=True, text=True)

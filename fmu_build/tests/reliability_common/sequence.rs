@@ -13,10 +13,12 @@
 //! set below 1e-3 s, so one call costs at most a few thousand internal steps.
 #![allow(dead_code, clippy::missing_safety_doc)]
 
+use super::c_logger::{callbacks, Env, Record};
 use fmi2_export::ffi::*;
 use fmu_model::{LogCategory, VarType};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr;
+use std::sync::Mutex;
 
 macro_rules! define_functions {
     (() $( $name:ident ( $( $arg:ident : $argty:ty ),* ) -> $ret:ty ; )*) => {
@@ -79,8 +81,27 @@ impl Model {
     }
 }
 
-/// What a housekeeping instance's callbacks point to: keep it alive while the instance lives.
-type Callbacks = (Box<Log>, Box<Env>, Box<fmi2CallbackFunctions>);
+/// An instance's log records and the callbacks that fill them (the shared C test logger of
+/// `fmi2_export/tests/support/c_logger.rs`): keep it alive as long as the instance.
+struct Logged {
+    records: Box<Mutex<Vec<Record>>>,
+    callbacks: (Box<Env>, Box<fmi2CallbackFunctions>),
+}
+
+impl Logged {
+    fn new(logger: fmi2CallbackLogger) -> Logged {
+        let records = Box::new(Mutex::new(Vec::new()));
+        let callbacks = callbacks(&records, logger);
+        Logged { records, callbacks }
+    }
+    fn functions(&self) -> &fmi2CallbackFunctions {
+        &self.callbacks.1
+    }
+    /// The records logged since the last call.
+    fn take(&self) -> Vec<Record> {
+        std::mem::take(&mut *self.records.lock().unwrap())
+    }
+}
 
 /// A quiet Co-Simulation instance for bookkeeping outside the fuzzed sequence.
 unsafe fn housekeeping_instance(
@@ -88,49 +109,19 @@ unsafe fn housekeeping_instance(
     logger: fmi2CallbackLogger,
     name: &CStr,
     guid: &CStr,
-) -> (fmi2Component, Callbacks) {
-    let mut log: Box<Log> = Box::default();
-    let env = Box::new(Env { sink, log: &mut *log });
-    let functions = Box::new(fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: &*env as *const Env as *mut c_void,
-    });
-    let c =
-        (f.fmi2Instantiate)(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), &*functions, 0, 0);
+) -> (fmi2Component, Logged) {
+    let logged = Logged::new(logger);
+    let c = (f.fmi2Instantiate)(
+        name.as_ptr(),
+        fmi2CoSimulation,
+        guid.as_ptr(),
+        ptr::null(),
+        logged.functions(),
+        0,
+        0,
+    );
     assert!(!c.is_null());
-    (c, (log, env, functions))
-}
-
-/// Log records of one instance: (status, category, format, message).
-type Log = Vec<(c_int, String, String, String)>;
-
-type Sink =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
-
-/// Layout of `env_t` in fmi2_export/tests/test_logger.c.
-#[repr(C)]
-struct Env {
-    sink: Sink,
-    log: *mut Log,
-}
-
-unsafe extern "C" fn sink(
-    ctx: *mut c_void,
-    _instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    format: *const c_char,
-    message: *const c_char,
-) {
-    let text = |p: *const c_char| {
-        assert!(!p.is_null(), "the logger got a NULL string");
-        unsafe { CStr::from_ptr(p) }.to_str().expect("log text is UTF-8").to_string()
-    };
-    let log = unsafe { &mut *(ctx as *mut Log) };
-    log.push((status, text(category), text(format), text(message)));
+    (c, logged)
 }
 
 /// Reads the input: each read consumes bytes; an exhausted input reads zeros and ends the run.
@@ -210,9 +201,7 @@ struct Slot {
     c: fmi2Component,
     /// The FMU time as the sequence believes it (for matching communication points).
     time: f64,
-    log: Box<Log>,
-    env: Box<Env>,
-    functions: Box<fmi2CallbackFunctions>,
+    logged: Logged,
     /// logStatusError switched off by fmi2SetDebugLogging: errors may go unlogged.
     errors_muted: bool,
 }
@@ -260,15 +249,7 @@ pub unsafe fn run(f: &Functions, logger: fmi2CallbackLogger, model: &Model, data
             if let Some(old) = slots[s].take() {
                 (f.fmi2FreeInstance)(old.c);
             }
-            let mut log: Box<Log> = Box::default();
-            let env = Box::new(Env { sink, log: &mut *log });
-            let functions = Box::new(fmi2CallbackFunctions {
-                logger: Some(logger),
-                allocateMemory: None,
-                freeMemory: None,
-                stepFinished: None,
-                componentEnvironment: &*env as *const Env as *mut c_void,
-            });
+            let logged = Logged::new(logger);
             let mode = input.u8();
             let guid = if mode & 0x30 == 0x30 {
                 c"{00000000-0000-0000-0000-000000000000}"
@@ -287,21 +268,22 @@ pub unsafe fn run(f: &Functions, logger: fmi2CallbackLogger, model: &Model, data
                 fmu_type,
                 guid.as_ptr(),
                 resources.as_ptr(),
-                &*functions,
+                logged.functions(),
                 fmi2False,
                 c_int::from(mode & 1),
             );
             let valid = mode & 0x30 != 0x30 && mode & 0xc0 != 0xc0 && mode & 0x0c != 0x0c;
-            assert_eq!(valid, !c.is_null(), "fmi2Instantiate mode {mode:#x}: {:?}", log);
+            let log = logged.take();
+            assert_eq!(valid, !c.is_null(), "fmi2Instantiate mode {mode:#x}: {log:?}");
             check_log(&log);
             if !c.is_null() {
-                slots[s] = Some(Slot { c, time: 0.0, log, env, functions, errors_muted: false });
+                slots[s] = Some(Slot { c, time: 0.0, logged, errors_muted: false });
             }
             continue;
         }
         let Some(slot) = slots[s].as_mut() else { continue };
         let c = slot.c;
-        slot.log.clear();
+        slot.logged.take();
         calls += 1;
         let status: fmi2Status = match op {
             1 => {
@@ -543,13 +525,13 @@ pub unsafe fn run(f: &Functions, logger: fmi2CallbackLogger, model: &Model, data
             },
         };
         assert!((0..=4).contains(&status.0), "op {op}: status {status:?}");
-        let log = &slot.log;
+        let log = slot.logged.take();
         if trace {
             eprintln!("instance {s}, op {op}: status {}, log {log:?}", status.0);
         }
-        check_log(log);
+        check_log(&log);
         if status == fmi2Error && !slot.errors_muted {
-            assert!(log.iter().any(|r| r.0 == fmi2Error.0), "op {op}: fmi2Error without a message");
+            assert!(log.iter().any(|r| r.status == fmi2Error.0), "op {op}: fmi2Error without a message");
         }
     }
     for slot in slots.iter_mut() {
@@ -568,8 +550,8 @@ pub unsafe fn run(f: &Functions, logger: fmi2CallbackLogger, model: &Model, data
     calls
 }
 
-fn check_log(log: &Log) {
-    for (status, category, format, message) in log {
+fn check_log(log: &[Record]) {
+    for Record { status, category, format, message, .. } in log {
         assert_eq!(format, "%s");
         let known = LogCategory::ALL.iter().any(|c| c.name() == category);
         assert!(known, "undeclared category {category}");
