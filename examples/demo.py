@@ -67,7 +67,8 @@ def main():
     cases = {
         "smooth, no ground motion": run(still, {}),
         "seismic (TAP017 EW, c = 1000 m/s)": run(shaken, {}),
-        "seismic with constraint rule base": run(shaken, {"control.constraints": True}),
+        "seismic with reactive rule base": run(shaken, {"control.constraints": True, "control.previewHorizon": 0.0}),
+        "seismic with predictive layer (0.4 s)": run(shaken, {"control.constraints": True}),
     }
     entry = ENTRY
     fig, axes = plt.subplots(3, 1, figsize=(9, 9), sharex=True)

@@ -32,6 +32,7 @@
 
 use crate::newmark::Kinematics;
 use crate::parameters::ControlParameters;
+use crate::preview::Plan;
 use crate::vehicle::{apply_accelerations, GuidewayMotion, MaglevUnit, MassState};
 use serde::{Deserialize, Serialize};
 
@@ -216,6 +217,10 @@ pub(crate) struct RuleInputs<'a> {
     pub step: f64,
     /// Newmark beta.
     pub beta: f64,
+    /// Largest jerk of the predictive layer (m/s^3).
+    pub max_jerk: f64,
+    /// This step's plan of the predictive layer for the mass, None without the layer.
+    pub plan: Option<Plan>,
 }
 
 /// One corrector pass of a maglev mass under the rule base, eq. (33); returns its unbalanced
@@ -254,7 +259,23 @@ pub(crate) fn correct_mass(
     s.rule = Rule::Free;
     s.acceleration = free_acceleration;
     s.error_acceleration = free_error_acceleration;
-    if let Some(RuleInputs { limits, step, beta }) = rules {
+    if let Some(RuleInputs { limits, step, plan: Some(Plan::Moves(low, high)), max_jerk, .. }) = rules {
+        // The predictive layer: the comfort target, reached at no more than the jerk bound,
+        // inside the plan's admissible moves (which win over the jerk bound: they are the gap's
+        // safety).
+        let comfortable = limits.comfortable(free_acceleration);
+        let change = max_jerk * step;
+        let smooth = comfortable.max(start.acceleration - change).min(start.acceleration + change);
+        let chosen = smooth.max(low).min(high);
+        if chosen != free_acceleration {
+            constrained = true;
+            s.rule = Rule::of(chosen != comfortable, true, chosen.abs() > limits.max_acceleration);
+            s.acceleration = chosen;
+            apply_accelerations(s, kinematics, error, guideway, gap);
+            let lin = unit.linearise(s, kinematics.factors, error.factors);
+            s.error_acceleration -= lin.circuit_residual / lin.jacobian[1][1];
+        }
+    } else if let Some(RuleInputs { limits, step, beta, .. }) = rules {
         let comfortable = limits.comfortable(free_acceleration);
         let forecast = |k: &Kinematics| GapForecast {
             gap0: gap + k.predictor.displacement - guideway.height,

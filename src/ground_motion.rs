@@ -113,6 +113,33 @@ impl TowerMotion {
         }
     }
 
+    /// The left tower's displacement `ahead` seconds after t extrapolated from its value and
+    /// rate at t (m); a held input (rate 0) has its rate estimated from the last two pieces, so
+    /// that a forecast does not depend on how the importer feeds the input.
+    pub fn left_extrapolated(&self, t: f64, ahead: f64) -> f64 {
+        let mut rate = self.left.rate;
+        if rate == 0.0 {
+            if let Some(&(start, previous)) = self.history.back() {
+                if self.start > start {
+                    rate = (self.left.value - previous.value) / (self.start - start);
+                }
+            }
+        }
+        self.left_at(t) + rate * ahead
+    }
+
+    /// The tower separation `ahead` seconds after t as far as it is known at t (m): the right
+    /// tower's lagged past exactly, the left tower (and the right beyond the lag) extrapolated
+    /// as [`Self::left_extrapolated`].
+    pub fn separation_forecast(&self, t: f64, ahead: f64) -> f64 {
+        let right = match self.lag {
+            Some(lag) if ahead <= lag => self.right_at(t + ahead),
+            Some(lag) => self.left_extrapolated(t, ahead - lag),
+            None => self.right_at(t + ahead),
+        };
+        right - self.left_extrapolated(t, ahead)
+    }
+
     /// Left tower displacement d_x0(t) (m).
     pub fn left_at(&self, t: f64) -> f64 {
         self.left.at(t - self.start)

@@ -31,14 +31,17 @@ pub mod controller;
 pub mod crossing;
 mod dot_product;
 pub mod filters;
+pub mod forecast;
 pub mod ground_motion;
 pub mod irregularity;
 pub mod newmark;
 pub mod parameter_ranges;
 pub mod parameters;
+mod preview;
 pub mod simulation;
 pub mod time_grid;
 pub mod vehicle;
+pub mod viability;
 
 pub use beam::{ModeType, NaturalMode, SuspendedBeam};
 pub use controller::{lqr_gains, Rule};

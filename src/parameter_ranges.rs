@@ -98,6 +98,10 @@ pub const KD: ParameterRange = ParameterRange::new("control.Kd", 0.0, 1e6);
 pub const MAX_ACCELERATION: ParameterRange = ParameterRange::new("control.maxAcceleration", 1e-3, 100.0);
 /// Half-width of the gap band dh (m); also below h0.
 pub const GAP_BAND: ParameterRange = ParameterRange::new("control.gapBand", 1e-5, 1.0);
+/// Preview horizon of the predictive constraint layer (s): 0 is the reactive rule base.
+pub const PREVIEW_HORIZON: ParameterRange = ParameterRange::new("control.previewHorizon", 0.0, 5.0);
+/// Largest jerk of the predictive constraint layer (m/s^3).
+pub const MAX_JERK: ParameterRange = ParameterRange::new("control.maxJerk", 1e-3, 1e6);
 /// PSD coefficient A_v (m^2 rad/m).
 pub const ROUGHNESS: ParameterRange = ParameterRange::new("track.roughness", 1e-15, 1e-2);
 /// PSD corner omega_r (rad/m).

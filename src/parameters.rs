@@ -94,6 +94,10 @@ pub struct ControlParameters {
     pub max_acceleration: f64,
     /// Half-width dh of the gap band [h0 - dh, h0 + dh] (m).
     pub gap_band: f64,
+    /// Preview horizon of the predictive constraint layer (s); 0 is the reactive rule base.
+    pub preview_horizon: f64,
+    /// Largest rate of change of a mass's acceleration under the predictive layer (m/s^3).
+    pub max_jerk: f64,
 }
 
 /// Guide-rail irregularity (section 6, FRA class 6 PSD).
@@ -181,6 +185,8 @@ impl fmt::Display for ParameterError {
 
 impl std::error::Error for ParameterError {}
 
+/// The default preview horizon of the predictive constraint layer (s).
+pub const PREVIEW_HORIZON: f64 = 0.4;
 /// Largest number of Galerkin modes accepted.
 pub const MAX_MODES: usize = 1024;
 /// Shortest rail wavelength accepted (m): bounds the profile's memory.
@@ -249,6 +255,8 @@ impl Parameters {
                 constraints: false,
                 max_acceleration: 0.5,
                 gap_band: 0.02,
+                preview_horizon: PREVIEW_HORIZON,
+                max_jerk: 20.0,
             },
             track: TrackParameters {
                 irregularity: false,
@@ -380,6 +388,8 @@ impl Parameters {
             (ranges::KD, c.kd),
             (ranges::MAX_ACCELERATION, c.max_acceleration),
             (ranges::GAP_BAND, c.gap_band),
+            (ranges::PREVIEW_HORIZON, c.preview_horizon),
+            (ranges::MAX_JERK, c.max_jerk),
             (ranges::ROUGHNESS, r.roughness),
             (ranges::LOW_CORNER, r.low_corner),
             (ranges::HIGH_CORNER, r.high_corner),

@@ -42,6 +42,7 @@ use crate::ground_motion::{InputPiece, LinearInput, TowerMotion};
 use crate::irregularity::RailProfile;
 use crate::newmark::{correct_from_displacement, DenseOutput, Kinematics, Predictor, StepFactors};
 use crate::parameters::{LoadModel, ParameterError, Parameters};
+use crate::preview::{Plan, PreviewLayer};
 use crate::time_grid::{TimeGrid, MAX_STEPS_PER_CALL};
 use crate::vehicle::{GuidewayMotion, MaglevUnit, MassState};
 use serde::{Deserialize, Serialize};
@@ -175,6 +176,9 @@ pub struct DynamicState {
     /// Memory of the recursive filters of the reported quantities (EN 1990 deck band,
     /// ISO 2631-1 W_k and running r.m.s.).
     pub filters: FilterState,
+    /// Internal steps in which the predictive layer found no plan for a mass (the reactive
+    /// rule base took that step), summed over the masses.
+    pub preview_fallbacks: u64,
 }
 
 /// Parameters plus dynamic state: a complete, serialisable snapshot of a run.
@@ -292,7 +296,7 @@ pub struct Simulation {
     pub(crate) parameters: Parameters,
     pub(crate) beam: SuspendedBeam,
     pub(crate) unit: MaglevUnit,
-    profile: RailProfile,
+    pub(crate) profile: RailProfile,
     pub(crate) offsets: Vec<f64>,
     pub(crate) station_sines: Vec<f64>,
     /// The rule base's limits (eq. (26)) and its stopping curve's authority.
@@ -310,6 +314,8 @@ pub struct Simulation {
     pub(crate) reporting: Reporting,
     /// The exact step of the beam's modes, or None for Newmark's rule.
     exact: Option<ExactModes>,
+    /// The predictive constraint layer, when the rule base is on with a preview horizon.
+    pub(crate) preview: Option<PreviewLayer>,
 }
 
 impl Simulation {
@@ -353,6 +359,7 @@ impl Simulation {
             report: StepReport::default(),
             exceedances: vec![0; k],
             filters: FilterState::new(k),
+            preview_fallbacks: 0,
         };
         let step = parameters.internal_step(&beam);
         let reporting = Reporting::new(&beam, step);
@@ -376,7 +383,12 @@ impl Simulation {
             step,
             reporting,
             exact,
+            preview: None,
         };
+        let control = &sim.parameters.control;
+        if control.constraints && control.preview_horizon > 0.0 {
+            sim.preview = Some(PreviewLayer::new(&sim, control.preview_horizon));
+        }
         sim.place_masses(start);
         for i in 0..k {
             let guideway = sim.guideway_motion(i, &sim.state.q, &sim.state.qd);
@@ -729,6 +741,7 @@ impl Simulation {
     fn predict(&mut self, h: f64, t1: f64, separation: f64) {
         let (beta, gamma) = (self.parameters.solver.newmark_beta, self.parameters.solver.newmark_gamma);
         self.work.factors = StepFactors::new(h, beta, gamma);
+        self.plan_preview(self.grid().node_time(self.state.node));
         {
             let w = &mut self.work;
             let s = &self.state;
@@ -817,6 +830,8 @@ impl Simulation {
             limits: &self.limits,
             step: h,
             beta: self.parameters.solver.newmark_beta,
+            max_jerk: self.parameters.control.max_jerk,
+            plan: None,
         });
         let mut unbalanced_squared = 0.0;
         self.work.unbalanced.iter_mut().for_each(|u| *u = 0.0);
@@ -825,6 +840,8 @@ impl Simulation {
             let (mass_predictor, error_predictor) = self.work.predictors[k];
             if self.parameters.train.load_model == LoadModel::Maglev {
                 let newmark = |predictor| Kinematics { predictor, factors };
+                let plan = self.preview.as_ref().map(|layer| layer.plans[k]);
+                let rules = rules.map(|r| RuleInputs { plan, ..r });
                 let r = correct_mass(
                     &self.unit,
                     &mut self.work.next_masses[k],
@@ -883,6 +900,9 @@ impl Simulation {
         std::mem::swap(&mut s.masses, &mut w.next_masses);
         s.node += 1;
         s.ground.forget_before(t1);
+        if let Some(layer) = &self.preview {
+            s.preview_fallbacks += layer.plans.iter().filter(|p| **p == Plan::Failed).count() as u64;
+        }
         if self.parameters.control.constraints {
             let limit = self.parameters.control.max_acceleration * (1.0 + 1e-9);
             for (count, m) in s.exceedances.iter_mut().zip(&s.masses) {

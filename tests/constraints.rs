@@ -90,8 +90,10 @@ fn acceleration_rule_alone_caps_the_acceleration() {
     let mut p = Parameters::mg1();
     p.control.constraints = true;
     p.control.max_acceleration = 0.1;
-    // A wide band keeps the gap rule out of it: rule 3 alone.
+    // A wide band keeps the gap rule out of it: rule 3 alone (the reactive rule base; the
+    // predictive layer's margins would see violations that do not come).
     p.control.gap_band = 0.06;
+    p.control.preview_horizon = 0.0;
     let free = crossing(&Parameters::mg1(), &still, 0.0).unwrap();
     let capped = crossing(&p, &still, 0.0).unwrap();
     let (a_free, a_capped) = (free.state().maxima.max_acceleration, capped.state().maxima.max_acceleration);
@@ -119,6 +121,8 @@ fn when_the_comfort_clamp_alone_keeps_the_gap_in_the_band_the_rule_base_is_exact
     let mut p = seismic(true);
     p.ground.wave_speed = 1000.0;
     p.control.gap_band = 0.149;
+    // The reactive rule base (the predictive layer is not exact there: its margins).
+    p.control.preview_horizon = 0.0;
     let alone = histories(&p);
     let excursion = alone.iter().fold(0.0f64, |e, (_, h)| e.max((h - p.vehicle.nominal_gap).abs()));
     let peak = alone.iter().fold(0.0f64, |e, (a, _)| e.max(a.abs()));

@@ -226,7 +226,7 @@ def write_report(out):
         rows = []
         for scenario, row in t["scenarios"].items():
             bound = row["lp_bound"]
-            for label in ("no rule base", "reactive"):
+            for label in ("no rule base", "reactive", "predictive"):
                 q = row[label]
                 rows.append([scenario, label, f"{q['av_max']:.3f}", f"{q['min_gap']:.4f}..{q['max_gap']:.4f}",
                              "yes" if q["in_band"] else "no", f"{q['jerk']:.0f}", f"{q['max_constraint_force_p0']:.3f}",
@@ -242,8 +242,15 @@ def write_report(out):
                   "alone keeps (dh = 0.04 m on the first scenario), is exactly rule 3 (a_v,max 0.500 m/s^2, "
                   "`models/tests/section_6_5.rs`); with the paper's band it cannot come near the bound: it knows "
                   "only the current gap and rate and must brake hard when the guideway's motion brings the gap to "
-                  "an edge. Reaching the bound needs preview of the guideway motion (the predictive layer of "
-                  "issue 13, not built yet).\n")
+                  "an edge. The predictive layer (`control.previewHorizon` = 0.4 s, src/preview.rs) forecasts "
+                  "the guideway under each mass from the model's own state (the beam's modes, the loads, the "
+                  "towers: the right one known for L/c ahead by the wave passage, the left one extrapolated "
+                  "from its value and rate) and takes the comfort target, jerk-limited, inside the interval of "
+                  "first moves from which a motion of the least peak acceleration keeps the band to the "
+                  "horizon. It holds the band with a fraction of the reactive peak and jerk, but stays several "
+                  "times above the bound: the bound knows the future ground motion, the forecast does not, and "
+                  "with the paper's records the unknown ground dominates the forecast's error after 0.1 s "
+                  "(BENCHMARKS.md section 8).\n")
     t = s["converged"]
     if t:
         h, n = t["internal_step_s"], t["modes"]

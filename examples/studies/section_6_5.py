@@ -1,5 +1,5 @@
 """Section 6.5 against the physical limit (issue 13): for each scenario, a_v,max, the gap range and
-the peak jerk with no rule base and with the reactive rule base, beside the LP bound (the smallest
+the peak jerk with no rule base, the reactive rule base and the predictive layer (preview 0.4 s), beside the LP bound (the smallest
 peak acceleration of any trajectory that keeps the gap in the band, python/maglev_tools/lp_bound.py).
 
 MG-1, a_max = 0.5 m/s^2, dh = 0.02 m, smooth rail, 16 modes, the FMU's step (5 ms), tower inputs
@@ -28,7 +28,10 @@ from maglev_tools.studies import (MG1, Ground, Study, add_ground_options, last_m
 NAME = "section_6_5"
 A_MAX, DH, STEP = 0.5, 0.02, 0.005
 RULES = {"control.maxAcceleration": A_MAX, "control.gapBand": DH}
-CONFIGS = {"no rule base": {"control.constraints": False}, "reactive": {"control.constraints": True}}
+PREVIEW = 0.4
+CONFIGS = {"no rule base": {"control.constraints": False},
+           "reactive": {"control.constraints": True, "control.previewHorizon": 0.0},
+           "predictive": {"control.constraints": True, "control.previewHorizon": PREVIEW}}
 
 
 def pulse_record(entry, lead):
@@ -79,6 +82,7 @@ def main(argv=None):
                                 "jerk": float(np.max(np.abs(np.diff(acc, axis=1))) / STEP),
                                 "max_constraint_force_p0": float(r["train.maxConstraintForce"]) / (20000 * 9.81),
                                 "comfort_exceedance_time_s": float(r["train.comfortExceedanceTime"]),
+                                "preview_fallbacks": int(r["train.previewFallbacks"]),
                                 "in_band": bool(np.all((gap >= h0 - DH - 1e-6) & (gap <= h0 + DH + 1e-6)))}
         if r.tag["config"] == "no rule base":
             z = [H[f"vehicle[{k}].displacement"][inside] - (H[f"vehicle[{k}].gap"][inside] - h0)
@@ -99,9 +103,11 @@ def main(argv=None):
     plt = setup_matplotlib()
     fig, ax = plt.subplots(figsize=(9, 5.5))
     x = np.arange(len(table))
-    for i, (label, color) in enumerate((("no rule base", "tab:red"), ("reactive", "tab:blue"))):
-        ax.bar(x + (i - 1) * 0.27, [row[label]["av_max"] for row in table.values()], 0.27, color=color, label=label)
-    ax.bar(x + 0.27, [row["lp_bound"] for row in table.values()], 0.27, color="tab:green", label="LP bound")
+    width = 0.2
+    for i, (label, color) in enumerate((("no rule base", "tab:red"), ("reactive", "tab:blue"),
+                                        ("predictive", "tab:purple"))):
+        ax.bar(x + (i - 1.5) * width, [row[label]["av_max"] for row in table.values()], width, color=color, label=label)
+    ax.bar(x + 1.5 * width, [row["lp_bound"] for row in table.values()], width, color="tab:green", label="LP bound")
     ax.axhline(A_MAX, color="k", lw=0.8, ls="-.", label="a_max")
     ax.set_xticks(x, [s.replace(", ", "\n", 1) for s in table], fontsize=7)
     ax.set_ylabel("a_v,max (m/s²)")
@@ -115,6 +121,7 @@ def main(argv=None):
         parts = [f"{label}: {row[label]['av_max']:.3f} m/s2, gap {row[label]['min_gap']:.4f}..{row[label]['max_gap']:.4f} m, "
                  f"jerk {row[label]['jerk']:.0f} m/s3" for label in CONFIGS]
         print(f"  {scenario}: " + "; ".join(parts) + f"; LP bound {row['lp_bound']:.3f} m/s2")
+    print(f"(predictive: control.previewHorizon = {PREVIEW} s, control.maxJerk default)")
     return study.finish()
 
 

@@ -70,6 +70,8 @@ pub mod si {
     pub const M_PER_S: U = U::si("m/s", [0, 1, -1, 0, 0, 0, 0, 0]);
     /// Metre per second squared.
     pub const M_PER_S2: U = U::si("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]);
+    /// Metre per second cubed (jerk).
+    pub const M_PER_S3: U = U::si("m/s3", [0, 1, -3, 0, 0, 0, 0, 0]);
     /// Kilogram.
     pub const KG: U = U::si("kg", [1, 0, 0, 0, 0, 0, 0, 0]);
     /// Kilogram per metre (mass per length).
@@ -144,6 +146,7 @@ pub mod si {
         M2,
         M_PER_S,
         M_PER_S2,
+        M_PER_S3,
         KG,
         KG_PER_M,
         KG_M2,

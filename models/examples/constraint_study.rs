@@ -3,7 +3,7 @@
 //!
 //! Usage: `cargo run --release -p maglev_models --example constraint_study -- [options]`
 //! with `speed=218 c=1000 band=0.02 amax=0.5 rules=1 ground=tap017|pulse|still
-//! dt=0.005 held=0 guideway=FILE`. Prints a_v,max, the gap range, the peak jerk (largest
+//! dt=0.005 held=0 preview=0 jerk=20 guideway=FILE`. Prints a_v,max, the gap range, the peak jerk (largest
 //! |a(t + dt) - a(t)| / dt of any mass on the grid in the crossing window) and the exceedances;
 //! `guideway=FILE` writes the guideway height under each mass, z_k = y_k - (h_k - h0), at every
 //! grid node of the crossing window (the input of `maglev_tools.lp_bound`).
@@ -26,6 +26,8 @@ fn main() {
     p.control.max_acceleration = num("amax", "0.5");
     p.control.constraints = num("rules", "1") != 0.0;
     p.solver.time_step = num("dt", "0.005");
+    p.control.preview_horizon = num("preview", "0");
+    p.control.max_jerk = num("jerk", "20");
     p.bridge.modes = num("modes", "16") as usize;
     let ground = get("ground", "tap017");
     let held = num("held", "0") != 0.0;
@@ -114,7 +116,14 @@ fn main() {
         force / p.static_weight(),
         elapsed.as_secs_f64() * 1e3
     );
-    println!("peak jerk at t = {:.3} s, mass {}", jerk_at.0, jerk_at.1 + 1);
+    println!(
+        "peak jerk at t = {:.3} s, mass {}; preview {} s, jerk bound {} m/s^3, plan fallbacks {} mass-steps",
+        jerk_at.0,
+        jerk_at.1 + 1,
+        p.control.preview_horizon,
+        p.control.max_jerk,
+        s.preview_fallbacks
+    );
     if let Some(path) = options.get("guideway") {
         let mut f = std::fs::File::create(path).expect("the guideway file");
         let positions: Vec<String> = (0..k).map(|i| format!("z{}", i + 1)).collect();

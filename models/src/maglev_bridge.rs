@@ -68,8 +68,9 @@ pub const SCENARIO_ENTRY_TIME: f64 = 0.5;
 /// Version of the serialised state layout; bump it when [`SavedState`] changes (2: the
 /// simulation's fixed grid and input pieces; 3: the crossing's constraint force and comfort
 /// exceedance time, control.gapBrakingAcceleration removed, on one branch, and the filters of the
-/// reported quantities and `solver.exactBeam` on another; 4: both).
-const STATE_VERSION: u32 = 4;
+/// reported quantities and `solver.exactBeam` on another; 4: both; 5: the predictive
+/// constraint layer's parameters and its count of plans that failed).
+const STATE_VERSION: u32 = 5;
 
 /// The default scenario's parameters: MG-1 at v_res,1, wave speed 1000 m/s, wave passage.
 pub fn scenario() -> Parameters {
@@ -434,6 +435,18 @@ fn controller_parameters(t: &mut TableBuilder) {
         "Half-width dh of the gap band [h0 - dh, h0 + dh] (less than h0)",
         (|p| p.control.gap_band, |p, v| p.control.gap_band = v),
     );
+    t.real(
+        ranges::PREVIEW_HORIZON,
+        si::S,
+        "Preview horizon of the predictive constraint layer (0: the reactive rule base)",
+        (|p| p.control.preview_horizon, |p, v| p.control.preview_horizon = v),
+    );
+    t.real(
+        ranges::MAX_JERK,
+        si::M_PER_S3,
+        "Largest rate of change of a mass's acceleration under the predictive layer (the plan's safety wins)",
+        (|p| p.control.max_jerk, |p, v| p.control.max_jerk = v),
+    );
 }
 
 /// The guide rail's irregularity (section 6).
@@ -724,6 +737,13 @@ fn crossing_maxima(t: &mut TableBuilder) {
         Some(si::S),
         "Time with |acceleration| > a_max over the crossing, summed over the masses (rule base on or off)",
         Access::Real(|s| s.state().maxima.exceedance_time),
+    );
+    t.output(
+        "train.previewFallbacks",
+        VarType::Integer,
+        None,
+        "Mass-steps in which the predictive layer found no plan and the reactive rule base acted",
+        Access::Integer(|s| s.state().preview_fallbacks.min(i32::MAX as u64) as i32),
     );
     t.output(
         "train.maxActuatorEffort",

@@ -56,10 +56,16 @@ def peak_acceleration_bound(z, dt, band, rest=2):
     return float(result.x[-1]), result.x[:-1]
 
 
-def at_rest_until_entry(z):
-    """Samples at rest: those before the guideway under the mass first moves (it rides on the
-    rigid approach, z = 0, until it enters the bridge), and at least 2 (zero velocity)."""
-    moving = np.flatnonzero(np.asarray(z) != 0.0)
+# Below this the guideway under a mass is the rigid approach: y - (h - h0) of the outputs is not
+# exactly 0 there but carries the rounding of h ~ 0.15 m (about 1e-17 m).
+REST_TOLERANCE = 1e-9
+
+
+def at_rest_until_entry(z, tolerance=REST_TOLERANCE):
+    """Samples at rest: those before the guideway under the mass first moves by more than
+    `tolerance` (m; it rides on the rigid approach, z = 0 up to rounding, until it enters the
+    bridge), and at least 2 (zero velocity)."""
+    moving = np.flatnonzero(np.abs(np.asarray(z)) > tolerance)
     return max(2, int(moving[0]) if len(moving) else len(z))
 
 

@@ -32,3 +32,17 @@ def test_a_band_that_contains_the_guideway_motion_needs_no_acceleration():
     # A narrower band needs some, and the train's bound is its worst mass.
     train, each = crossing_bound([z, 0.5 * z], dt, 0.004)
     assert train == max(each) and each[0] > each[1] > 0.0
+
+
+def test_the_rounding_of_the_outputs_on_the_approach_does_not_let_the_mass_move_before_entry():
+    # The outputs give z = y - (h - h0) ~ 1e-17 m on the rigid approach, not 0: the mass must still
+    # rest until the guideway really moves. A guideway that steps down by 0.05 m at entry then needs
+    # the same bound as with exact zeros, and more than if the mass could pre-move.
+    dt = 0.005
+    t = np.arange(400) * dt
+    z = np.where(t >= 1.0, -0.05 * (1 - np.exp(-(t - 1.0) / 0.1)), 0.0)
+    noisy = np.where(z == 0.0, 1.3e-17, z)
+    assert at_rest_until_entry(noisy) == at_rest_until_entry(z) == int(np.flatnonzero(z)[0])
+    exact = peak_acceleration_bound(z, dt, 0.02, at_rest_until_entry(z))[0]
+    assert peak_acceleration_bound(noisy, dt, 0.02, at_rest_until_entry(noisy))[0] == pytest.approx(exact, rel=1e-9)
+    assert exact > 1.5 * peak_acceleration_bound(z, dt, 0.02, rest=2)[0]

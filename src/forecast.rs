@@ -1,0 +1,235 @@
+//! Forecast of the guideway height under each mass over the preview horizon, from the model's
+//! own state (issue 13, the predictive constraint layer).
+//!
+//! The beam's modal equations (eq. (38)) with the cable's rank-one term, m q'' + c q' + K q = F,
+//! are decoupled once by the eigenvectors of K / m (the undamped natural modes; the damping
+//! c / m is the same for every mode, so it stays diagonal). Each natural mode is then advanced
+//! exactly over a knot under a force held at its value in the knot's middle: the masses' present
+//! loads at their positions then (they move at the train speed; what the controller will add
+//! is not known and is left out) and the support forcing of eq. (36) for the tower separation
+//! then. The separation ahead is what the tower inputs give (`TowerMotion::separation_forecast`):
+//! the left tower extrapolated from its current value and rate (a held input's rate from its
+//! last two pieces), the right one, with wave passage, the left one's known past
+//! for the first L / c of the horizon. The cable's tension increment Delta T_s of the present
+//! separation is left out of the stiffness (its share of the tension is below 1e-3 for the
+//! paper's records). The guideway under a mass is u(x) - r(x) at its position at each knot.
+//!
+//! What the forecast knows (the beam's modal state, the tower inputs, the train's loads and
+//! positions, the rail) is an idealisation: a vehicle would have to estimate it from
+//! measurements and a model of the bridge. docs/INTERPRETATION.md says so.
+
+use crate::beam::{mode_shapes, SuspendedBeam};
+use nalgebra::{DMatrix, SymmetricEigen};
+
+/// A mass as the forecast sees it: where it is now and the load it puts on the beam.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MovingLoad {
+    /// Position x_k from the left tower now (m); off the span before 0 and after L.
+    pub position: f64,
+    /// Its load G_k + f_k on the beam now (N).
+    pub load: f64,
+}
+
+/// The guideway ahead of every mass: heights at the knots and the rate at the last one.
+#[derive(Clone, Debug)]
+pub struct GuidewayForecast {
+    /// Knot length (s).
+    knot: f64,
+    /// Number of knots K.
+    knots: usize,
+    /// Eigenvectors of K / m, row i the sine coefficient i of every natural mode.
+    shapes: Vec<f64>,
+    /// Per natural mode, the exact step over a knot of (eta - eta_static, eta') (row-major 2x2).
+    transition: Vec<[f64; 4]>,
+    /// Per natural mode, omega^2 (1/s^2).
+    squared_frequency: Vec<f64>,
+    eta: Vec<f64>,
+    eta_rate: Vec<f64>,
+    force: Vec<f64>,
+    q: Vec<f64>,
+    sines: Vec<f64>,
+    slopes: Vec<f64>,
+    /// Heights under mass k at knot j (m), index k K + j (knot j at t + (j + 1) dt).
+    heights: Vec<f64>,
+    /// Guideway rate under each mass at the last knot (m/s).
+    final_rates: Vec<f64>,
+}
+
+impl GuidewayForecast {
+    /// The forecast of `knots` knots of `knot` seconds for `beam` and `masses` masses.
+    pub fn new(beam: &SuspendedBeam, knot: f64, knots: usize, masses: usize) -> Self {
+        let n = beam.modes();
+        let eigen = SymmetricEigen::new(beam.stiffness_matrix() / beam.mass_per_length);
+        let damping = beam.damping / beam.mass_per_length;
+        let transition =
+            eigen.eigenvalues.iter().map(|&w2| oscillator_step(w2.max(0.0), damping, knot)).collect();
+        let shapes = DMatrix::from(eigen.eigenvectors).transpose().as_slice().to_vec();
+        GuidewayForecast {
+            knot,
+            knots,
+            shapes,
+            transition,
+            squared_frequency: eigen.eigenvalues.iter().map(|w2| w2.max(0.0)).collect(),
+            eta: vec![0.0; n],
+            eta_rate: vec![0.0; n],
+            force: vec![0.0; n],
+            q: vec![0.0; n],
+            sines: vec![0.0; n],
+            slopes: vec![0.0; n],
+            heights: vec![0.0; masses * knots],
+            final_rates: vec![0.0; masses],
+        }
+    }
+
+    /// Knot length (s).
+    pub fn knot(&self) -> f64 {
+        self.knot
+    }
+
+    /// The heights forecast under mass k at the knots 1..K (m).
+    pub fn heights(&self, k: usize) -> &[f64] {
+        &self.heights[k * self.knots..(k + 1) * self.knots]
+    }
+
+    /// The guideway rate forecast under mass k at the last knot (m/s).
+    pub fn final_rate(&self, k: usize) -> f64 {
+        self.final_rates[k]
+    }
+
+    /// Forecasts from the modal state (q, q') now: `separation(tau)` is the tower separation
+    /// tau seconds ahead (m), `rail(x)` the rail's height and slope at x, `speed` the train's.
+    pub fn run(
+        &mut self,
+        beam: &SuspendedBeam,
+        (q, qd): (&[f64], &[f64]),
+        masses: &[MovingLoad],
+        speed: f64,
+        separation: impl Fn(f64) -> f64,
+        rail: impl Fn(f64) -> (f64, f64),
+    ) {
+        let n = beam.modes();
+        // eta = V^T q: row i of `shapes` is sine coefficient i of every natural mode.
+        self.eta.iter_mut().for_each(|e| *e = 0.0);
+        self.eta_rate.iter_mut().for_each(|e| *e = 0.0);
+        for i in 0..n {
+            let row = &self.shapes[i * n..(i + 1) * n];
+            for (m, &v) in row.iter().enumerate() {
+                self.eta[m] += v * q[i];
+                self.eta_rate[m] += v * qd[i];
+            }
+        }
+        let scale = 2.0 / beam.span;
+        let theta = std::f64::consts::PI / beam.span;
+        let mass_per_length = beam.mass_per_length;
+        for j in 0..self.knots {
+            // The generalised forces of eq. (38) in the knot's middle, per unit mass.
+            let middle = (j as f64 + 0.5) * self.knot;
+            let support = beam.support_forcing() * separation(middle);
+            for (f, b) in self.force.iter_mut().zip(&beam.cable_vector) {
+                *f = support * b / mass_per_length;
+            }
+            for load in masses {
+                let x = load.position + speed * middle;
+                if (0.0..=beam.span).contains(&x) {
+                    mode_shapes(x * theta, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
+                    let weight = scale * load.load / mass_per_length;
+                    for (f, s) in self.force.iter_mut().zip(&self.sines) {
+                        *f -= weight * s;
+                    }
+                }
+            }
+            // Each natural mode over the knot, exactly, about its static response g / omega^2.
+            for m in 0..n {
+                let g: f64 = (0..n).map(|i| self.shapes[i * n + m] * self.force[i]).sum();
+                let w2 = self.squared_frequency[m];
+                let resting = if w2 > 0.0 { g / w2 } else { 0.0 };
+                let [a, b, c, d] = self.transition[m];
+                let (x, v) = (self.eta[m] - resting, self.eta_rate[m]);
+                self.eta[m] = resting + a * x + b * v;
+                self.eta_rate[m] = c * x + d * v;
+            }
+            // q = V eta, then the guideway under each mass at the knot's end.
+            for i in 0..n {
+                let row = &self.shapes[i * n..(i + 1) * n];
+                self.q[i] = row.iter().zip(&self.eta).map(|(v, e)| v * e).sum();
+            }
+            let end = (j + 1) as f64 * self.knot;
+            let last = j + 1 == self.knots;
+            for (k, load) in masses.iter().enumerate() {
+                let x = load.position + speed * end;
+                let (r, r_x) = rail(x);
+                let (mut u, mut rate) = (0.0, 0.0);
+                if (0.0..=beam.span).contains(&x) {
+                    mode_shapes(x * theta, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
+                    u = self.sines.iter().zip(&self.q).map(|(s, q)| s * q).sum();
+                    if last {
+                        let slope: f64 = self.slopes.iter().zip(&self.q).map(|(s, q)| s * q).sum();
+                        let beam_rate: f64 = (0..n)
+                            .map(|i| {
+                                let row = &self.shapes[i * n..(i + 1) * n];
+                                self.sines[i]
+                                    * row.iter().zip(&self.eta_rate).map(|(v, e)| v * e).sum::<f64>()
+                            })
+                            .sum();
+                        rate = beam_rate + speed * slope;
+                    }
+                }
+                self.heights[k * self.knots + j] = u - r;
+                if last {
+                    self.final_rates[k] = rate - speed * r_x;
+                }
+            }
+        }
+    }
+}
+
+/// The exact step over `h` of x'' + c x' + w2 x = 0: (x, v) -> [a b; c d] (x, v), from the
+/// matrix exponential of [[0, 1], [-w2, -c]] h by scaling and squaring.
+fn oscillator_step(w2: f64, damping: f64, h: f64) -> [f64; 4] {
+    let m = [0.0, h, -w2 * h, -damping * h];
+    let norm = m.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+    let mut squarings = 0;
+    let mut scale = 1.0;
+    while norm * scale > 0.25 {
+        scale *= 0.5;
+        squarings += 1;
+    }
+    let a = m.map(|x| x * scale);
+    let multiply = |p: [f64; 4], q: [f64; 4]| {
+        [
+            p[0] * q[0] + p[1] * q[2],
+            p[0] * q[1] + p[1] * q[3],
+            p[2] * q[0] + p[3] * q[2],
+            p[2] * q[1] + p[3] * q[3],
+        ]
+    };
+    // Taylor series of exp(a) to convergence (|a| <= 1/4: 16 terms are far below rounding).
+    let (mut sum, mut term) = ([1.0, 0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0]);
+    for k in 1..=16 {
+        term = multiply(term, a).map(|x| x / k as f64);
+        sum = [sum[0] + term[0], sum[1] + term[1], sum[2] + term[2], sum[3] + term[3]];
+    }
+    for _ in 0..squarings {
+        sum = multiply(sum, sum);
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_oscillator_step_is_the_closed_form() {
+        let (w, zeta, h) = (15.0f64, 0.02, 0.03);
+        let [a, b, c, d] = oscillator_step(w * w, 2.0 * zeta * w, h);
+        let wd = w * (1.0 - zeta * zeta).sqrt();
+        let decay = libm::exp(-zeta * w * h);
+        let x = decay * (libm::cos(wd * h) + zeta * w / wd * libm::sin(wd * h));
+        let v_from_v = decay * (libm::cos(wd * h) - zeta * w / wd * libm::sin(wd * h));
+        assert!((a - x).abs() < 1e-13, "{a} {x}");
+        assert!((b - decay * libm::sin(wd * h) / wd).abs() < 1e-13);
+        assert!((c + w * w * decay * libm::sin(wd * h) / wd).abs() < 1e-12);
+        assert!((d - v_from_v).abs() < 1e-13);
+    }
+}

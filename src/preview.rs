@@ -1,0 +1,132 @@
+//! The predictive constraint layer (issue 13): at every internal step, the guideway ahead of
+//! each mass is forecast over `control.previewHorizon` from the model's own state
+//! (`forecast`), and the accelerations the mass may take now, so that a motion of the smallest
+//! peak acceleration (at least a_max) keeps its gap in the band to the horizon, are found as an
+//! interval (`viability`). The corrector then takes the comfort-limited free acceleration, moved
+//! by at most `control.maxJerk` dt from the last one, and clamped to that interval: exactly
+//! rule 3 wherever rule 3 keeps the gap in the band ahead, the least deviation from it where
+//! it does not. A mass for which no plan exists up to the ceiling peak falls back to the
+//! reactive rule base for the step, and the step is counted.
+//!
+//! The band is shrunk ahead by the forecast's expected error: the unknown future of the ground
+//! motion makes the forecast drift like an unknown constant acceleration of the guideway, so the
+//! margin grows as tau^2 / 2 times `FORECAST_DRIFT`, from 2 % of the band (between knots) up to
+//! half the band (`margin`). The constants are the best of a sweep on the section 6.5 scenarios
+//! (drift 0.05 to 0.5 m/s^2, horizons 0.2 to 0.6 s, linear, held and damped ground
+//! extrapolation; BENCHMARKS.md section 8).
+
+use crate::forecast::{GuidewayForecast, MovingLoad};
+use crate::parameters::LoadModel;
+use crate::simulation::Simulation;
+use crate::viability::{Corridor, ViabilityKernel};
+
+/// Knots of a plan over the horizon.
+pub const PREVIEW_KNOTS: usize = 16;
+/// The unknown acceleration (m/s^2) of the guideway the margin of the band allows for.
+const FORECAST_DRIFT: f64 = 0.25;
+/// The margin at every knot, a fraction of the band: the gap between knots and the first
+/// knot's forecast error.
+const MIN_MARGIN: f64 = 0.02;
+/// The highest peak acceleration a plan may use (m/s^2): beyond it the reactive law takes over.
+const CEILING: f64 = 50.0;
+
+/// What the layer says for one mass in a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Plan {
+    /// No plan this step (no bridge within the horizon): the reactive rule base applies.
+    Reactive,
+    /// The accelerations (m/s^2) the mass may take, [low, high].
+    Moves(f64, f64),
+    /// No plan up to the ceiling: the reactive rule base applies, and the step is counted.
+    Failed,
+}
+
+/// The layer's forecast, kernel and per-step buffers.
+#[derive(Clone, Debug)]
+pub(crate) struct PreviewLayer {
+    forecast: GuidewayForecast,
+    kernel: ViabilityKernel,
+    loads: Vec<MovingLoad>,
+    tube: Vec<Corridor>,
+    /// This step's plan of each mass.
+    pub plans: Vec<Plan>,
+}
+
+impl PreviewLayer {
+    /// The layer for `sim`'s beam and masses with a horizon of `horizon` seconds.
+    pub fn new(sim: &Simulation, horizon: f64) -> Self {
+        let knot = horizon / PREVIEW_KNOTS as f64;
+        let k = sim.offsets.len();
+        PreviewLayer {
+            forecast: GuidewayForecast::new(&sim.beam, knot, PREVIEW_KNOTS, k),
+            kernel: ViabilityKernel::new(knot, PREVIEW_KNOTS),
+            loads: vec![MovingLoad { position: 0.0, load: 0.0 }; k],
+            tube: vec![Corridor::default(); PREVIEW_KNOTS],
+            plans: vec![Plan::Reactive; k],
+        }
+    }
+}
+
+/// The half-band (m) left at `ahead` seconds for a band of half-width `band`.
+fn margin(band: f64, ahead: f64) -> f64 {
+    (MIN_MARGIN * band + 0.5 * FORECAST_DRIFT * ahead * ahead).min(0.5 * band)
+}
+
+impl Simulation {
+    /// Plans every mass's first move from the state at node time t (see the module docs).
+    pub(crate) fn plan_preview(&mut self, t: f64) {
+        let Some(mut layer) = self.preview.take() else { return };
+        let p = &self.parameters;
+        let (speed, span) = (p.train.speed, self.beam.span);
+        let horizon = layer.forecast.knot() * PREVIEW_KNOTS as f64;
+        let front = p.train.speed * (t - p.train.entry_time);
+        for (load, (offset, s)) in layer.loads.iter_mut().zip(self.offsets.iter().zip(&self.state.masses)) {
+            load.position = front - offset;
+            load.load = match p.train.load_model {
+                LoadModel::Maglev => self.unit.levitation_force(s) + self.unit.actuator_force(s),
+                LoadModel::MovingForce => self.unit.weight,
+            };
+        }
+        let ground = &self.state.ground;
+        let profile = &self.profile;
+        layer.forecast.run(
+            &self.beam,
+            (&self.state.q, &self.state.qd),
+            &layer.loads,
+            speed,
+            |ahead| ground.separation_forecast(t, ahead),
+            |x| profile.at(x),
+        );
+        let (band, a_max) = (p.control.gap_band, p.control.max_acceleration);
+        let knot = layer.forecast.knot();
+        let final_half = band - margin(band, horizon);
+        for k in 0..self.offsets.len() {
+            let x = layer.loads[k].position;
+            if x + speed * horizon < 0.0 || x > span {
+                layer.plans[k] = Plan::Reactive;
+                continue;
+            }
+            for (j, (corridor, &z)) in layer.tube.iter_mut().zip(layer.forecast.heights(k)).enumerate() {
+                let half = band - margin(band, (j + 1) as f64 * knot);
+                *corridor = Corridor { lower: z - half, upper: z + half };
+            }
+            let final_rate = layer.forecast.final_rate(k);
+            // Beyond the horizon the mass must still be stoppable in what is left of the band.
+            let rates = |peak: f64| {
+                let spare = (peak * final_half).sqrt();
+                (final_rate - spare, final_rate + spare)
+            };
+            let s = &self.state.masses[k];
+            layer.plans[k] = match layer.kernel.least_peak(
+                [s.displacement, s.velocity],
+                &layer.tube,
+                rates,
+                (a_max, CEILING),
+            ) {
+                Some((_, (low, high))) => Plan::Moves(low, high),
+                None => Plan::Failed,
+            };
+        }
+        self.preview = Some(layer);
+    }
+}

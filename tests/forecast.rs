@@ -1,0 +1,61 @@
+//! The guideway forecast of the predictive layer against the model itself: MG-1 at 218 km/h on
+//! a smooth rail with the ground still (so that nothing unknown lies ahead), forecast from the
+//! state at several times of the crossing and compared with the guideway the run then meets.
+use maglev_bridge::forecast::{GuidewayForecast, MovingLoad};
+use maglev_bridge::{LinearInput, Parameters, Simulation};
+
+#[test]
+fn with_the_ground_still_the_forecast_meets_the_guideway_to_a_millimetre_at_the_horizon() {
+    let mut p = Parameters::mg1();
+    p.train.entry_time = 0.5;
+    let (knot, knots) = (0.025, 16);
+    let mut sim = Simulation::new(p.clone()).unwrap();
+    let k = sim.mass_count();
+    let mut forecast = GuidewayForecast::new(sim.beam(), knot, knots, k);
+    let still = LinearInput::default();
+    let h0 = p.vehicle.nominal_gap;
+    let guideway = |sim: &Simulation, j: usize| {
+        let m = sim.mass(j);
+        m.displacement - (m.gap - h0)
+    };
+    let (mut worst_first, mut worst_last, mut largest_change) = (0.0f64, 0.0f64, 0.0f64);
+    for start in [1.0, 1.6, 2.2, 2.8, 3.4] {
+        sim.advance_to(start, still, still).unwrap();
+        let t = sim.time();
+        let loads: Vec<MovingLoad> = (0..k)
+            .map(|j| {
+                let s = &sim.state().masses[j];
+                MovingLoad {
+                    position: p.train.speed * (t - p.train.entry_time) - p.mass_offset(j),
+                    load: sim.unit().levitation_force(s) + sim.unit().actuator_force(s),
+                }
+            })
+            .collect();
+        let state = sim.state();
+        forecast.run(sim.beam(), (&state.q, &state.qd), &loads, p.train.speed, |_| 0.0, |_| (0.0, 0.0));
+        let now: Vec<f64> = (0..k).map(|j| guideway(&sim, j)).collect();
+        let mut ahead = sim.clone();
+        for n in 1..=knots {
+            ahead.advance_to(t + n as f64 * knot, still, still).unwrap();
+            for (j, z_now) in now.iter().enumerate() {
+                let error = (forecast.heights(j)[n - 1] - guideway(&ahead, j)).abs();
+                if n == 1 {
+                    worst_first = worst_first.max(error);
+                }
+                if n == knots {
+                    worst_last = worst_last.max(error);
+                    largest_change = largest_change.max((guideway(&ahead, j) - z_now).abs());
+                }
+            }
+        }
+    }
+    println!(
+        "forecast error: {:.2e} m at {knot} s, {:.2e} m at {} s, where the guideway moved up to {:.2e} m",
+        worst_first,
+        worst_last,
+        knot * knots as f64,
+        largest_change
+    );
+    assert!(largest_change > 5e-3, "the guideway moves ahead: {largest_change}");
+    assert!(worst_first < 1e-4 && worst_last < 1e-3, "{worst_first} {worst_last}");
+}
