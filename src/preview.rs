@@ -117,12 +117,9 @@ impl Simulation {
                 (final_rate - spare, final_rate + spare)
             };
             let s = &self.state.masses[k];
-            layer.plans[k] = match layer.kernel.least_peak(
-                [s.displacement, s.velocity],
-                &layer.tube,
-                rates,
-                (a_max, CEILING),
-            ) {
+            let start = [s.displacement, s.velocity];
+            let plan = layer.kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING));
+            layer.plans[k] = match plan {
                 Some((_, (low, high))) => Plan::Moves(low, high),
                 None => Plan::Failed,
             };

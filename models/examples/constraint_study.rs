@@ -3,7 +3,7 @@
 //!
 //! Usage: `cargo run --release -p maglev_models --example constraint_study -- [options]`
 //! with `speed=218 c=1000 band=0.02 amax=0.5 rules=1 ground=tap017|pulse|still
-//! dt=0.005 held=0 preview=0 jerk=20 guideway=FILE`. Prints a_v,max, the gap range, the peak jerk (largest
+//! dt=0.005 comm=0.005 held=0 preview=0 jerk=20 guideway=FILE`. Prints a_v,max, the gap range, the peak jerk (largest
 //! |a(t + dt) - a(t)| / dt of any mass on the grid in the crossing window) and the exceedances;
 //! `guideway=FILE` writes the guideway height under each mass, z_k = y_k - (h_k - h0), at every
 //! grid node of the crossing window (the input of `maglev_tools.lp_bound`).
@@ -49,7 +49,7 @@ fn main() {
         }
     };
     let (window_start, window_end) = p.crossing_window();
-    let comm = 0.005;
+    let comm = num("comm", "0.005");
     let mut sim = Simulation::new(p.clone()).expect("valid parameters");
     let k = sim.mass_count();
     let mut previous = vec![0.0; k];

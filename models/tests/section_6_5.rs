@@ -130,3 +130,23 @@ fn a_predictive_run_restored_in_the_middle_of_an_episode_continues_bit_for_bit()
     assert_eq!(again.state().maxima, whole.state().maxima);
     assert_eq!(again.state().preview_fallbacks, whole.state().preview_fallbacks);
 }
+
+#[test]
+fn the_predictive_rule_base_converges_in_the_step_like_the_free_run() {
+    // Issue 14 item 2: the predictive layer moves the masses with Newmark's kinematics (second
+    // order), so a quarter of the default internal step moves a_v,max by under 1 %.
+    let r = record();
+    let p = demo(0.02, PREDICTIVE);
+    let (default, _) = run(&p, &r);
+    let mut fine = p.clone();
+    fine.solver.time_step = 0.25 * default.internal_step();
+    let (quarter, _) = run(&fine, &r);
+    let (a, b) = (default.state().maxima.max_acceleration, quarter.state().maxima.max_acceleration);
+    println!(
+        "predictive, dh = 0.02 m: a_v,max {a:.4} m/s^2 at {} s, {b:.4} at a quarter of it",
+        default.internal_step()
+    );
+    assert!((a - b).abs() < 0.01 * b, "{a} against {b}");
+    let (gap, gap_fine) = (default.state().maxima.min_gap, quarter.state().maxima.min_gap);
+    assert!(gap_fine >= 0.13 - 1e-6 && (gap - gap_fine).abs() < 2e-4);
+}
