@@ -10,7 +10,7 @@
 //!
 //! The band is shrunk ahead by the forecast's expected error: the unknown future of the ground
 //! motion makes the forecast drift like an unknown constant acceleration of the guideway, so the
-//! margin grows as tau^2 / 2 times `FORECAST_DRIFT`, from 2 % of the band (between knots) up to
+//! margin grows as tau^2 / 2 times `FORECAST_DRIFT`, from 4 % of the band (between knots) up to
 //! half the band (`margin`). The constants are the best of a sweep on the section 6.5 scenarios
 //! (drift 0.05 to 0.5 m/s^2, horizons 0.2 to 0.6 s, linear, held and damped ground
 //! extrapolation; BENCHMARKS.md section 8).
@@ -26,7 +26,7 @@ pub const PREVIEW_KNOTS: usize = 16;
 const FORECAST_DRIFT: f64 = 0.25;
 /// The margin at every knot, a fraction of the band: the gap between knots and the first
 /// knot's forecast error.
-const MIN_MARGIN: f64 = 0.02;
+const MIN_MARGIN: f64 = 0.04;
 /// The highest peak acceleration a plan may use (m/s^2): beyond it the reactive law takes over.
 const CEILING: f64 = 50.0;
 
