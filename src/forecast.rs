@@ -19,7 +19,8 @@
 //! measurements and a model of the bridge. docs/INTERPRETATION.md says so.
 
 use crate::beam::{mode_shapes, SuspendedBeam};
-use nalgebra::{DMatrix, SymmetricEigen};
+use crate::dot_product::{dot, dot_pair};
+use nalgebra::SymmetricEigen;
 
 /// A mass as the forecast sees it: where it is now and the load it puts on the beam.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,8 +38,10 @@ pub struct GuidewayForecast {
     knot: f64,
     /// Number of knots K.
     knots: usize,
-    /// Eigenvectors of K / m, row i the sine coefficient i of every natural mode.
-    shapes: Vec<f64>,
+    /// Eigenvectors of K / m by rows: row i the sine coefficient i of every natural mode (V).
+    to_sines: Vec<f64>,
+    /// Their transpose: row m the sine coefficients of natural mode m (V^T).
+    to_modes: Vec<f64>,
     /// Per natural mode, the exact step over a knot of (eta - eta_static, eta') (row-major 2x2).
     transition: Vec<[f64; 4]>,
     /// Per natural mode, omega^2 (1/s^2).
@@ -63,11 +66,14 @@ impl GuidewayForecast {
         let damping = beam.damping / beam.mass_per_length;
         let transition =
             eigen.eigenvalues.iter().map(|&w2| oscillator_step(w2.max(0.0), damping, knot)).collect();
-        let shapes = DMatrix::from(eigen.eigenvectors).transpose().as_slice().to_vec();
+        // nalgebra stores by columns: the columns of V are the rows of V^T.
+        let to_modes = eigen.eigenvectors.as_slice().to_vec();
+        let to_sines = eigen.eigenvectors.transpose().as_slice().to_vec();
         GuidewayForecast {
             knot,
             knots,
-            shapes,
+            to_sines,
+            to_modes,
             transition,
             squared_frequency: eigen.eigenvalues.iter().map(|w2| w2.max(0.0)).collect(),
             eta: vec![0.0; n],
@@ -108,15 +114,9 @@ impl GuidewayForecast {
         rail: impl Fn(f64) -> (f64, f64),
     ) {
         let n = beam.modes();
-        // eta = V^T q: row i of `shapes` is sine coefficient i of every natural mode.
-        self.eta.iter_mut().for_each(|e| *e = 0.0);
-        self.eta_rate.iter_mut().for_each(|e| *e = 0.0);
-        for i in 0..n {
-            let row = &self.shapes[i * n..(i + 1) * n];
-            for (m, &v) in row.iter().enumerate() {
-                self.eta[m] += v * q[i];
-                self.eta_rate[m] += v * qd[i];
-            }
+        for m in 0..n {
+            let mode = &self.to_modes[m * n..(m + 1) * n];
+            (self.eta[m], self.eta_rate[m]) = (dot(mode, q), dot(mode, qd));
         }
         let scale = 2.0 / beam.span;
         let theta = std::f64::consts::PI / beam.span;
@@ -124,9 +124,9 @@ impl GuidewayForecast {
         for j in 0..self.knots {
             // The generalised forces of eq. (38) in the knot's middle, per unit mass.
             let middle = (j as f64 + 0.5) * self.knot;
-            let support = beam.support_forcing() * separation(middle);
+            let support = beam.support_forcing() * separation(middle) / mass_per_length;
             for (f, b) in self.force.iter_mut().zip(&beam.cable_vector) {
-                *f = support * b / mass_per_length;
+                *f = support * b;
             }
             for load in masses {
                 let x = load.position + speed * middle;
@@ -140,7 +140,7 @@ impl GuidewayForecast {
             }
             // Each natural mode over the knot, exactly, about its static response g / omega^2.
             for m in 0..n {
-                let g: f64 = (0..n).map(|i| self.shapes[i * n + m] * self.force[i]).sum();
+                let g = dot(&self.to_modes[m * n..(m + 1) * n], &self.force);
                 let w2 = self.squared_frequency[m];
                 let resting = if w2 > 0.0 { g / w2 } else { 0.0 };
                 let [a, b, c, d] = self.transition[m];
@@ -150,28 +150,28 @@ impl GuidewayForecast {
             }
             // q = V eta, then the guideway under each mass at the knot's end.
             for i in 0..n {
-                let row = &self.shapes[i * n..(i + 1) * n];
-                self.q[i] = row.iter().zip(&self.eta).map(|(v, e)| v * e).sum();
+                self.q[i] = dot(&self.to_sines[i * n..(i + 1) * n], &self.eta);
             }
             let end = (j + 1) as f64 * self.knot;
             let last = j + 1 == self.knots;
+            if last {
+                // The modal velocities at the horizon, for the guideway rate there.
+                for i in 0..n {
+                    self.force[i] = dot(&self.to_sines[i * n..(i + 1) * n], &self.eta_rate);
+                }
+            }
             for (k, load) in masses.iter().enumerate() {
                 let x = load.position + speed * end;
                 let (r, r_x) = rail(x);
                 let (mut u, mut rate) = (0.0, 0.0);
                 if (0.0..=beam.span).contains(&x) {
                     mode_shapes(x * theta, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
-                    u = self.sines.iter().zip(&self.q).map(|(s, q)| s * q).sum();
                     if last {
-                        let slope: f64 = self.slopes.iter().zip(&self.q).map(|(s, q)| s * q).sum();
-                        let beam_rate: f64 = (0..n)
-                            .map(|i| {
-                                let row = &self.shapes[i * n..(i + 1) * n];
-                                self.sines[i]
-                                    * row.iter().zip(&self.eta_rate).map(|(v, e)| v * e).sum::<f64>()
-                            })
-                            .sum();
-                        rate = beam_rate + speed * slope;
+                        let (height, slope) = dot_pair(&self.sines, &self.slopes, &self.q);
+                        u = height;
+                        rate = dot(&self.sines, &self.force) + speed * slope;
+                    } else {
+                        u = dot(&self.sines, &self.q);
                     }
                 }
                 self.heights[k * self.knots + j] = u - r;

@@ -80,6 +80,13 @@ impl Simulation {
         let (speed, span) = (p.train.speed, self.beam.span);
         let horizon = layer.forecast.knot() * PREVIEW_KNOTS as f64;
         let front = p.train.speed * (t - p.train.entry_time);
+        // Only a mass on the span or reaching it within the horizon has a plan.
+        let planned = |x: f64| x + speed * horizon >= 0.0 && x <= span;
+        if !self.offsets.iter().any(|offset| planned(front - offset)) {
+            layer.plans.iter_mut().for_each(|plan| *plan = Plan::Reactive);
+            self.preview = Some(layer);
+            return;
+        }
         for (load, (offset, s)) in layer.loads.iter_mut().zip(self.offsets.iter().zip(&self.state.masses)) {
             load.position = front - offset;
             load.load = match p.train.load_model {
@@ -102,7 +109,7 @@ impl Simulation {
         let final_half = band - margin(band, horizon);
         for k in 0..self.offsets.len() {
             let x = layer.loads[k].position;
-            if x + speed * horizon < 0.0 || x > span {
+            if !planned(x) {
                 layer.plans[k] = Plan::Reactive;
                 continue;
             }

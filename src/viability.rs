@@ -18,6 +18,9 @@
 //! linear program "|a_j| <= A, tube at the knots" has no solution (tested against brute
 //! force), and the smallest A with a non-empty interval is that program's optimum.
 
+/// The least peak is found to this relative resolution (about 0.2 %).
+const PEAK_RESOLUTION: f64 = 1.0 / 512.0;
+
 /// A point (y, v) of the phase plane: height (m) and rate (m/s).
 type Point = [f64; 2];
 
@@ -94,7 +97,41 @@ impl ViabilityKernel {
         line_in_polygon(&self.polygon, base, direction, (-peak, peak))
     }
 
-    /// The smallest peak A in [`floor`, `ceiling`] (within a relative 2^-12 of the optimum)
+    /// Whether both extreme first moves, +-`peak`, are admissible, shown cheaply: each followed
+    /// by a saturated tracking of the tube's centre that stays in the tube and ends within the
+    /// rates. A sufficient condition only (false says nothing); when it holds, `first_moves`
+    /// would return exactly (-peak, peak), since the admissible moves form an interval.
+    pub fn every_move_admissible(
+        &self,
+        start: Point,
+        tube: &[Corridor],
+        terminal_rates: (f64, f64),
+        peak: f64,
+    ) -> bool {
+        let dt = self.knot;
+        // Tracking at a quarter of the knots' Nyquist rate, critically damped.
+        let omega = 0.25 * std::f64::consts::PI / dt;
+        let follows = |first: f64| {
+            let (mut y, mut v) = (start[0], start[1]);
+            let mut a = first;
+            for (j, corridor) in tube.iter().enumerate() {
+                (y, v) = (y + v * dt + 0.5 * a * dt * dt, v + a * dt);
+                if y < corridor.lower || y > corridor.upper {
+                    return false;
+                }
+                let centre = 0.5 * (corridor.lower + corridor.upper);
+                let centre_rate = match tube.get(j + 1) {
+                    Some(next) => (0.5 * (next.lower + next.upper) - centre) / dt,
+                    None => 0.5 * (terminal_rates.0 + terminal_rates.1),
+                };
+                a = (-omega * omega * (y - centre) - 2.0 * omega * (v - centre_rate)).clamp(-peak, peak);
+            }
+            v >= terminal_rates.0 && v <= terminal_rates.1
+        };
+        follows(-peak) && follows(peak)
+    }
+
+    /// The smallest peak A in [`floor`, `ceiling`] (within a relative 2^-9 of the optimum)
     /// whose first moves are not empty, with those moves; None if even `ceiling` has none.
     pub fn least_peak(
         &mut self,
@@ -103,13 +140,27 @@ impl ViabilityKernel {
         terminal_rates: impl Fn(f64) -> (f64, f64),
         (floor, ceiling): (f64, f64),
     ) -> Option<(f64, (f64, f64))> {
+        if self.every_move_admissible(start, tube, terminal_rates(floor), floor) {
+            return Some((floor, (-floor, floor)));
+        }
         if let Some(moves) = self.first_moves(start, tube, terminal_rates(floor), floor) {
             return Some((floor, moves));
         }
-        let mut best = (ceiling, self.first_moves(start, tube, terminal_rates(ceiling), ceiling)?);
-        // Bisection on the logarithm of the peak: feasibility grows with it.
-        let (mut low, mut high) = (libm::log(floor), libm::log(ceiling));
-        while high - low > 1.0 / 4096.0 {
+        // Doubling from the floor brackets the least peak (peaks of a few times a_max are the
+        // usual case), then bisection on its logarithm: feasibility grows with the peak.
+        let (mut low, mut best) = (floor, None);
+        let mut peak = floor;
+        while best.is_none() {
+            peak = (2.0 * peak).min(ceiling);
+            match self.first_moves(start, tube, terminal_rates(peak), peak) {
+                Some(moves) => best = Some((peak, moves)),
+                None if peak >= ceiling => return None,
+                None => low = peak,
+            }
+        }
+        let mut best = best?;
+        let (mut low, mut high) = (libm::log(low), libm::log(best.0));
+        while high - low > PEAK_RESOLUTION {
             let middle = 0.5 * (low + high);
             let peak = libm::exp(middle);
             match self.first_moves(start, tube, terminal_rates(peak), peak) {
@@ -213,7 +264,8 @@ fn simplify(polygon: &[Point], out: &mut Vec<Point>) {
         let (a, p, b) = (out[(i + m - 1) % m], out[i], out[(i + 1) % m]);
         let u = [(p[0] - a[0]) / scale[0].max(1e-300), (p[1] - a[1]) / scale[1].max(1e-300)];
         let w = [(b[0] - p[0]) / scale[0].max(1e-300), (b[1] - p[1]) / scale[1].max(1e-300)];
-        if cross(u, w).abs() <= 1e-12 * (libm::hypot(u[0], u[1]) * libm::hypot(w[0], w[1])) {
+        // |u x w| <= eps |u| |w|, with the 1-norms (within a factor 2 of the lengths).
+        if cross(u, w).abs() <= 1e-12 * ((u[0].abs() + u[1].abs()) * (w[0].abs() + w[1].abs())) {
             out.remove(i);
         } else {
             i += 1;
@@ -370,6 +422,32 @@ mod tests {
         }
         assert!(feasible_cases > 50, "{feasible_cases}");
         assert!(agreed as f64 >= 0.9 * feasible_cases as f64, "{agreed} of {feasible_cases}");
+    }
+
+    #[test]
+    fn the_cheap_certificate_never_admits_what_the_kernel_refuses() {
+        let dt = 0.025;
+        let mut kernel = ViabilityKernel::new(dt, 16);
+        let (mut certified, mut seed) = (0, 99u64);
+        let mut random = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for case in 0..400 {
+            let amplitude = 0.002 + 0.03 * (case % 10) as f64 / 10.0;
+            let (f, phase) = (1.0 + 3.0 * (random() + 0.5), 6.0 * random());
+            let centres: Vec<f64> = (1..=16)
+                .map(|j| amplitude * (2.0 * std::f64::consts::PI * f * j as f64 * dt + phase).sin())
+                .collect();
+            let tube = band(&centres, 0.015);
+            let start = [0.005 * random(), 0.1 * random()];
+            let rates = (-0.2, 0.2);
+            if kernel.every_move_admissible(start, &tube, rates, 0.5) {
+                certified += 1;
+                assert_eq!(kernel.first_moves(start, &tube, rates, 0.5), Some((-0.5, 0.5)), "case {case}");
+            }
+        }
+        assert!(certified > 40, "{certified}");
     }
 
     #[test]

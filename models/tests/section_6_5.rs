@@ -67,7 +67,7 @@ fn a_band_of_four_centimetres_is_held_by_the_comfort_clamp_alone_and_the_rule_ba
     assert!(history == alone);
     // The predictive layer is not exact here: its band is shrunk ahead by the forecast's
     // expected error (to 0.02 m at the horizon), so it acts on violations that do not come.
-    // It holds the band and stays near a_max; this bound records today's figure (0.548 m/s^2
+    // It holds the band and stays near a_max; this bound records today's figure (0.550 m/s^2
     // at the default internal step), it is not a property of the layer.
     let (layer, _) = run(&demo(0.04, PREDICTIVE), &r);
     let m = &layer.state().maxima;
