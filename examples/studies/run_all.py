@@ -1,7 +1,8 @@
 """Runs every study of examples/studies/ and writes OUT/REPORT.md.
 
 Usage: python examples/studies/run_all.py [--out DIR] [--quick] [--jobs N] [--no-progress] [--fmu PATH]
-(ground-motion options are passed on to seismic.py and constraints.py)."""
+(ground-motion options are passed on to the seismic studies: seismic.py, constraints.py, section_6_5.py,
+converged.py, rail_seeds.py)."""
 
 import argparse
 import os
@@ -14,6 +15,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
 
 import constraints  # noqa: E402
 import converged  # noqa: E402
+import rail_seeds  # noqa: E402
 import report  # noqa: E402
 import section_6_5  # noqa: E402
 import seismic  # noqa: E402
@@ -22,8 +24,8 @@ import tables  # noqa: E402
 import tr06  # noqa: E402
 import ziegler_nichols  # noqa: E402
 
-STUDIES = [tables, tr06, ziegler_nichols, speed_sweep, seismic, constraints, section_6_5, converged]
-GROUND = (seismic, constraints, section_6_5, converged)
+STUDIES = [tables, tr06, ziegler_nichols, speed_sweep, seismic, constraints, section_6_5, converged, rail_seeds]
+GROUND = (seismic, constraints, section_6_5, converged, rail_seeds)
 
 
 def main(argv=None):
