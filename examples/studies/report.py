@@ -43,10 +43,65 @@ def beam_words(t, v1):
     return words
 
 
+RAIL_QUANTITIES = {"train.maxAcceleration": ("a_v,max (m/s^2)", 3), "train.minGap": ("min gap (m)", 4),
+                   "train.maxGap": ("max gap (m)", 4),
+                   "bridge.maxDeckAcceleration": ("deck acceleration, EN 1990 band (m/s^2)", 3),
+                   "train.maxComfortRms": ("W_k r.m.s., largest (m/s^2)", 3)}
+
+
+def rail_seeds_section(t):
+    """Section of the rail_seeds study: smooth / median (min..max) over the seeds."""
+    n, g = t["seeds"], t["ground"]
+    steps = sorted(set(t["internal_step_s"].values()))
+    band = t["rail_band_m"]
+    md = ["## The seismic and constraint studies on the irregular rail, over seeds (issue 14)\n",
+          f"{t['vehicle']} with the {g['record']} record as in section 6.4 (entry at record time {g['entry_time']} s, "
+          f"from {g['lead_time_s']} s before it with the bridge at rest, tower inputs linear over each step), at the "
+          f"FMU's default internal step (solver.timeStep = 0: automatic, "
+          f"{' / '.join(f'{h} s' for h in steps)} here), communication step {t['communication_step_s']} s, "
+          f"{t['modes']} modes. Reactive rule base: control.constraints with control.previewHorizon = 0, "
+          f"dh = {t['gap_band_m']} m, a_max = {t['a_max_m_s2']} m/s^2, both at c = 1000 m/s; predictive layer: "
+          f"the same with control.previewHorizon = {t['preview_horizon_s']} s. Rail: the Fig. 4 irregularity "
+          f"(track.irregularity) over track.minWavelength .. track.maxWavelength = {band[0]:g} .. {band[1]:g} m, "
+          f"sigma_r = {t['sigma_r_mm']:.2f} mm, seeds 1..{n}. Each cell: smooth rail / median (min..max) over the "
+          f"{n} seeds.\n"]
+    rows = []
+    results = {config: t["results"][config] for config in t["configs"]}  # the study's order, not json's
+    for config, speeds in results.items():
+        for kmh in (f"{v:.0f}" for v in t["speeds_kmh"]):
+            row = [config, kmh]
+            for name, (_, digits) in RAIL_QUANTITIES.items():
+                c = speeds[kmh][name]
+                row.append(" / ".join(f"{c[k]:.{digits}f}" for k in ("smooth", "median"))
+                           + f" ({c['min']:.{digits}f}..{c['max']:.{digits}f})")
+            rows.append(row)
+    md.append(table(["configuration", "speed (km/h)"] + [label for label, _ in RAIL_QUANTITIES.values()], rows))
+    per_config, worst = [], None
+    for config, speeds in results.items():
+        a = [q["train.maxAcceleration"] for q in speeds.values()]
+        width = max(100 * (c["max"] - c["min"]) / c["median"] for c in a)
+        shifts = [100 * (c["median"] / c["smooth"] - 1) for c in a]
+        per_config.append(f"{config} {width:.0f} % (median {min(shifts):+.0f} .. {max(shifts):+.0f} % from smooth)")
+        if worst is None or max(shifts) > worst[1]:
+            worst = (config, max(shifts))
+    held = all(q["train.minGap"]["min"] >= t["nominal_gap_m"] - t["gap_band_m"] - 1e-6
+               and q["train.maxGap"]["max"] <= t["nominal_gap_m"] + t["gap_band_m"] + 1e-6
+               for config in t["rule_base_configs"] for q in t["results"][config].values())
+    md.append(f"\nWidest spread of a_v,max over the {n} seeds, (max - min) / median, at any speed: "
+              + "; ".join(per_config) + ". "
+              f"The spread is the share of each number that belongs to one draw of the rail: a difference smaller "
+              f"than it (between speeds, configurations or against the smooth rail) is not resolved by a single "
+              f"seed, and the rail weighs most on the {worst[0]} (median up to {worst[1]:+.0f} % over the smooth "
+              f"rail), while "
+              + ("every seed's gap stays in the band with the rule base." if held else
+                 "**some seed's gap leaves the band with the rule base** (rail_seeds.csv).") + "\n")
+    return "\n".join(md)
+
+
 def write_report(out):
     s = {name: load(out, name)
          for name in ("tables", "tr06", "ziegler_nichols", "speed_sweep", "seismic", "constraints", "section_6_5",
-                      "converged")}
+                      "converged", "rail_seeds")}
     any_summary = next((v for v in s.values() if v), {})
     quick = any(v and v.get("quick") for v in s.values())
     md = ["# Yau's paper regenerated from MaglevBridge.fmu\n",
@@ -292,6 +347,9 @@ def write_report(out):
                              f"{f(c['min'], 4)} .. {f(c['max'], 4)}"])
         md.append(table(["case", "quantity", "smooth rail", f"rail, median of {t['seeds']} seeds", "range"], rows))
         md.append("\n")
+    t = s["rail_seeds"]
+    if t:
+        md.append(rail_seeds_section(t))
     md.append("## How to regenerate\n\n```sh\nsource scripts/python-env.sh\npython examples/studies/run_all.py "
               "--out out/studies      # add --quick for the CI subset\n```\n")
     path = os.path.join(out, "REPORT.md")
