@@ -159,3 +159,32 @@ def test_the_converged_study_reports_the_step_and_the_rail_spread(studies):
     rail = t["rail"]["seismic c=1000"]["train.maxAcceleration"]
     assert rail["min"] <= rail["median"] <= rail["max"] and rail["seeds"] == 2
     assert "Convergence of the headline numbers" in (out / "REPORT.md").read_text()
+
+
+def test_the_rail_seeds_study_shows_the_spread_next_to_the_smooth_rail(studies):
+    out, _ = studies
+    with open(out / "rail_seeds" / "summary.json") as f:
+        t = json.load(f)
+    assert t["files"] == ["rail_seeds.csv"] and (out / "rail_seeds" / "rail_seeds.csv").stat().st_size > 0
+    header = read_csv_header(out / "rail_seeds" / "rail_seeds.csv")
+    assert header["fmu_guid"] == t["fmu_guid"] and abs(float(header["sigma_r_mm"]) - 1.45) < 0.01
+    assert t["rail_band_m"] == [1.0, 100.0] and abs(t["sigma_r_mm"] - 1.45) < 0.01
+    assert t["seeds"] == 2 and t["speeds_kmh"] == [218.0] and t["modes"] == 16
+    results = t["results"]
+    assert set(results) == {"seismic c=1000", "seismic c=500", "reactive rule base", "predictive layer"}
+    spread = []
+    for config, speeds in results.items():
+        for kmh, q in speeds.items():
+            for name in t["quantities"]:
+                c = q[name]
+                assert np.isfinite(c["smooth"]) and np.all(np.isfinite(c["values"])), (config, kmh, name)
+                assert c["min"] <= c["median"] <= c["max"] and len(c["values"]) == t["seeds"]
+            spread.append(q["train.maxAcceleration"]["max"] > q["train.maxAcceleration"]["min"])
+    assert any(spread)  # the seeds differ
+    h0, dh = t["nominal_gap_m"], t["gap_band_m"]
+    for config in ("reactive rule base", "predictive layer"):
+        for kmh, q in results[config].items():
+            for seed, (lo, hi) in enumerate(zip(q["train.minGap"]["values"], q["train.maxGap"]["values"]), 1):
+                assert lo >= h0 - dh - 1e-6 and hi <= h0 + dh + 1e-6, (config, kmh, seed, lo, hi)
+    report = (out / "REPORT.md").read_text()
+    assert "on the irregular rail, over seeds" in report and "sigma_r = 1.45 mm" in report
