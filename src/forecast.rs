@@ -8,9 +8,8 @@
 //! loads at their positions then (they move at the train speed; what the controller will add
 //! is not known and is left out) and the support forcing of eq. (36) for the tower separation
 //! then. The separation ahead is what the tower inputs give (`TowerMotion::separation_forecast`):
-//! the left tower extrapolated from its current value and rate (a held input's rate from its
-//! last two pieces), the right one, with wave passage, the left one's known past
-//! for the first L / c of the horizon. The cable's tension increment Delta T_s of the present
+//! the left tower extrapolated to second order from its last input pieces, the right one, with
+//! wave passage, the left one's known past for the first L / c of the horizon. The cable's tension increment Delta T_s of the present
 //! separation is left out of the stiffness (its share of the tension is below 1e-3 for the
 //! paper's records). The guideway under a mass is u(x) - r(x) at its position at each knot.
 //!

@@ -113,19 +113,35 @@ impl TowerMotion {
         }
     }
 
-    /// The left tower's displacement `ahead` seconds after t extrapolated from its value and
-    /// rate at t (m); a held input (rate 0) has its rate estimated from the last two pieces, so
-    /// that a forecast does not depend on how the importer feeds the input.
+    /// The left tower's displacement `ahead` seconds after t extrapolated to second order
+    /// from what the inputs have given up to t (m): d + d' e + d'' e^2 / 2 from the start of
+    /// the current piece (e the time since), with d'' the change of rate between the last two
+    /// pieces. A held input (rate 0) has its rate and d'' from the differences of its last
+    /// three values, so that a forecast does not depend on how the importer feeds the input.
+    /// Without a lag there is no history and the extrapolation is the current piece.
     pub fn left_extrapolated(&self, t: f64, ahead: f64) -> f64 {
-        let mut rate = self.left.rate;
-        if rate == 0.0 {
-            if let Some(&(start, previous)) = self.history.back() {
-                if self.start > start {
-                    rate = (self.left.value - previous.value) / (self.start - start);
+        let elapsed = t + ahead - self.start;
+        let n = self.history.len();
+        let (rate, acceleration) = match (n.checked_sub(1).map(|i| self.history[i]), self.left.rate) {
+            (Some((previous_start, previous)), rate) if rate != 0.0 && self.start > previous_start => {
+                (rate, (rate - previous.rate) / (self.start - previous_start))
+            }
+            (Some((previous_start, previous)), _) if n >= 2 && self.start > previous_start => {
+                let (before_start, before) = self.history[n - 2];
+                let recent = self.start - previous_start;
+                let slope = (self.left.value - previous.value) / recent;
+                if previous_start > before_start {
+                    let older = previous_start - before_start;
+                    let earlier_slope = (previous.value - before.value) / older;
+                    let acceleration = (slope - earlier_slope) / (0.5 * (recent + older));
+                    (slope + 0.5 * recent * acceleration, acceleration)
+                } else {
+                    (slope, 0.0)
                 }
             }
-        }
-        self.left_at(t) + rate * ahead
+            (_, rate) => (rate, 0.0),
+        };
+        self.left.value + rate * elapsed + 0.5 * acceleration * elapsed * elapsed
     }
 
     /// The tower separation `ahead` seconds after t as far as it is known at t (m): the right

@@ -300,12 +300,13 @@ def write_report(out):
                   "an edge. The predictive layer (`control.previewHorizon` = 0.4 s, src/preview.rs) forecasts "
                   "the guideway under each mass from the model's own state (the beam's modes, the loads, the "
                   "towers: the right one known for L/c ahead by the wave passage, the left one extrapolated "
-                  "from its value and rate) and takes the comfort target, jerk-limited, inside the interval of "
+                  "to second order from its last input pieces) and takes the comfort target, jerk-limited, inside the interval of "
                   "first moves from which a motion of the least peak acceleration keeps the band to the "
-                  "horizon. It holds the band with a fraction of the reactive peak and jerk, but stays several "
-                  "times above the bound: the bound knows the future ground motion, the forecast does not, and "
-                  "with the paper's records the unknown ground dominates the forecast's error after 0.1 s "
-                  "(BENCHMARKS.md section 8).\n")
+                  "horizon. It holds the band with a fraction of the reactive peak and jerk, and stays above "
+                  "the bound by the ratio in the last column: the bound knows the future ground motion, the "
+                  "forecast only extrapolates it, and a receding-horizon plan is myopic (BENCHMARKS.md "
+                  "section 8). The on-board knowledge of the bridge's state it assumes is an idealisation "
+                  "(docs/INTERPRETATION.md).\n")
     t = s["converged"]
     if t:
         h, n = t["internal_step_s"], t["modes"]

@@ -1,9 +1,10 @@
 //! Section 6.5 on the demo scenario (MG-1, 218 km/h, TAP017 EW from data/, entry 42.5 s,
-//! c = 1000 m/s, inputs linear over each 5 ms step, 16 modes, dt = 5 ms): with a band that the
-//! comfort clamp alone keeps, the reactive rule base and the predictive layer are exactly rule
-//! 3; with the paper's band both hold the gap and return to rule 1, the predictive layer with
-//! less than half the reactive peak acceleration, and a run restored from a snapshot in the
-//! middle of an episode continues bit for bit.
+//! c = 1000 m/s, inputs linear over each 5 ms step, 16 modes, the default internal step): with
+//! a band that the comfort clamp alone keeps, the reactive rule base is exactly rule 3 and the
+//! predictive layer stays within a_max; with the paper's band both hold the gap and return to
+//! rule 1, the predictive layer with less than half the reactive peak acceleration and
+//! converged in the step; a predictive run restored from a snapshot in the middle of an episode
+//! continues bit for bit.
 use maglev_bridge::{LinearInput, Parameters, Rule, Simulation};
 use maglev_models::records::{read_peer, DisplacementRecord};
 
@@ -65,10 +66,9 @@ fn a_band_of_four_centimetres_is_held_by_the_comfort_clamp_alone_and_the_rule_ba
     // Exactly rule 3's run: the same as with a band no stop ever needs.
     let (_, alone) = run(&demo(0.149, 0.0), &r);
     assert!(history == alone);
-    // The predictive layer is not exact here: its band is shrunk ahead by the forecast's
-    // expected error (to 0.02 m at the horizon), so it acts on violations that do not come.
-    // It holds the band and stays near a_max; this bound records today's figure (0.550 m/s^2
-    // at the default internal step), it is not a property of the layer.
+    // The predictive layer is not exactly rule 3 here: its band is shrunk ahead by the
+    // forecast's expected error (to 0.02 m at the horizon), so it also acts on violations that
+    // do not come; but it holds the band within a_max.
     let (layer, _) = run(&demo(0.04, PREDICTIVE), &r);
     let m = &layer.state().maxima;
     println!(
@@ -76,7 +76,8 @@ fn a_band_of_four_centimetres_is_held_by_the_comfort_clamp_alone_and_the_rule_ba
         m.max_acceleration, m.min_gap, m.max_gap
     );
     assert!(m.min_gap >= 0.11 && m.max_gap <= 0.19);
-    assert!(m.max_acceleration < 0.65);
+    assert!(m.max_acceleration <= 0.5 * (1.0 + 1e-12));
+    assert_eq!(m.exceedance_time, 0.0);
     assert_eq!(layer.state().preview_fallbacks, 0);
 }
 
