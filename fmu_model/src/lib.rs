@@ -15,6 +15,7 @@ mod state;
 mod table;
 pub mod units;
 mod variable;
+pub mod xml;
 
 pub use info::{Capabilities, DefaultExperiment, ModelInfo};
 pub use interface::{check_structured_name, Interface, TableError};
