@@ -2,7 +2,6 @@
 //! shared library under `binaries/<FMI 3.0 platform tuple>/`, and the resources. Writing the
 //! archive itself is `fmu_build`'s.
 
-use std::fs;
 use std::io;
 use std::path::Path;
 
@@ -10,16 +9,7 @@ use fmu_model::Interface;
 
 use crate::model_description::model_description_xml;
 
-/// One platform's build of an FMU's shared library.
-#[derive(Clone, Copy, Debug)]
-pub struct PlatformLibrary<'a> {
-    /// FMI 3.0 binaries folder of the platform, e.g. `x86_64-windows`.
-    pub folder: &'a str,
-    /// Extension of the platform's shared libraries, with its dot, e.g. `.dll`.
-    pub suffix: &'a str,
-    /// The built library.
-    pub path: &'a Path,
-}
+pub use fmu_model::fmu_files::PlatformLibrary;
 
 /// FMI 3.0 binaries folder of the platform this crate is compiled for (`<arch>-<os>`).
 pub fn platform_folder() -> String {
@@ -28,23 +18,6 @@ pub fn platform_folder() -> String {
         os => os,
     };
     format!("{}-{os}", std::env::consts::ARCH)
-}
-
-fn add_dir(files: &mut Vec<(String, Vec<u8>)>, dir: &Path, prefix: &str) -> io::Result<()> {
-    let mut entries: Vec<_> = fs::read_dir(dir)?.collect::<Result<_, _>>()?;
-    entries.sort_by_key(|e| e.file_name());
-    for e in entries {
-        let name = e.file_name().into_string().map_err(|n| {
-            io::Error::new(io::ErrorKind::InvalidData, format!("file name {n:?} is not UTF-8"))
-        })?;
-        let path = format!("{prefix}{name}");
-        if e.file_type()?.is_dir() {
-            add_dir(files, &e.path(), &format!("{path}/"))?;
-        } else {
-            files.push((path, fs::read(e.path())?));
-        }
-    }
-    Ok(())
 }
 
 /// The files of an FMI 3.0 FMU for `iface` (an interface made by
@@ -56,14 +29,6 @@ pub fn fmu_files_for_platforms(
     libraries: &[PlatformLibrary],
     resources: Option<&Path>,
 ) -> io::Result<Vec<(String, Vec<u8>)>> {
-    let mut files = vec![("modelDescription.xml".to_string(), model_description_xml(iface).into_bytes())];
-    let identifier = &iface.info().model_identifier;
-    for library in libraries {
-        let name = format!("binaries/{}/{identifier}{}", library.folder, library.suffix);
-        files.push((name, fs::read(library.path)?));
-    }
-    if let Some(dir) = resources {
-        add_dir(&mut files, dir, "resources/")?;
-    }
-    Ok(files)
+    let xml = model_description_xml(iface);
+    fmu_model::fmu_files::fmu_files(xml, &iface.info().model_identifier, libraries, resources)
 }
