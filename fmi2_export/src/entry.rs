@@ -13,13 +13,13 @@ use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
+use fmu_model::call::{check_capability, panic_message};
 use fmu_model::{Interface, LogCategory, Model};
 
 use crate::ffi::*;
 use crate::fmu_state::{self, Snapshot, SNAPSHOT_MAGIC};
 use crate::instance::{
-    api, c_text, error, panic_message, Api, CallResult, Failure, Instance, LayerState, Logger, StatusAnswer,
-    INSTANCE_MAGIC,
+    api, c_text, error, Api, CallResult, Failure, Instance, LayerState, Logger, StatusAnswer, INSTANCE_MAGIC,
 };
 use crate::uri::file_uri_to_path;
 
@@ -121,14 +121,6 @@ unsafe fn store_snapshot<M: Model>(slot: *mut fmi2FMUstate, snap: Snapshot<M>) -
         }
     }
     Ok(fmi2OK)
-}
-
-fn check_capability(ok: bool, what: &str) -> Result<(), Failure> {
-    if ok {
-        Ok(())
-    } else {
-        Err(error(format!("not supported by this FMU ({what}=false)")))
-    }
 }
 
 /// fmi2GetTypesPlatform: `"default"`.

@@ -14,13 +14,13 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 use std::ptr;
 
+use fmu_model::call::{check_capability, panic_message};
 use fmu_model::{Interface, LogCategory, Model};
 
 use crate::ffi::*;
 use crate::fmu_state::{self, Snapshot, SNAPSHOT_MAGIC};
 use crate::instance::{
-    api, error, panic_message, Api, CallResult, Failure, Instance, LayerState, Logger, StepOutcome,
-    INSTANCE_MAGIC,
+    api, error, Api, CallResult, Failure, Instance, LayerState, Logger, StepOutcome, INSTANCE_MAGIC,
 };
 use crate::model_description::{instantiation_token, interface_with_time, time_value_reference};
 
@@ -132,14 +132,6 @@ unsafe fn store_snapshot<M: Model>(slot: *mut fmi3FMUState, snap: Snapshot<M>) -
         }
     }
     Ok(fmi3OK)
-}
-
-fn check_capability(ok: bool, what: &str) -> Result<(), Failure> {
-    if ok {
-        Ok(())
-    } else {
-        Err(error(format!("not supported by this FMU ({what}=false)")))
-    }
 }
 
 unsafe fn c_str<'a>(p: fmi3String) -> Option<&'a str> {

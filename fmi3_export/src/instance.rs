@@ -3,13 +3,13 @@
 
 use std::any::TypeId;
 use std::ffi::CString;
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
-use fmu_model::{
-    Causality, Experiment, Initial, Interface, LogCategory, Model, ModelError, StepError, VarType,
-    Variability, Variable,
+use fmu_model::call::{
+    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, output_derivatives,
+    set_all, settable, typed_variable, LogSwitches, SettingPhase,
 };
+use fmu_model::{Experiment, Interface, LogCategory, Model, StepError, VarType, Variable};
 
 use crate::ffi::*;
 
@@ -161,37 +161,10 @@ impl Api {
     }
 }
 
-/// Why a call failed: reported as fmi3Error, or fmi3Fatal when `fatal`.
-#[derive(Debug)]
-pub(crate) struct Failure {
-    pub(crate) fatal: bool,
-    pub(crate) message: String,
-}
-
-/// An fmi3Error failure.
-pub(crate) fn error(message: impl Into<String>) -> Failure {
-    Failure { fatal: false, message: message.into() }
-}
-
-impl From<ModelError> for Failure {
-    fn from(e: ModelError) -> Self {
-        Failure { fatal: e.category == LogCategory::Fatal, message: e.message }
-    }
-}
+pub(crate) use fmu_model::call::{error, Failure};
 
 /// Result of an instance operation: fmi3OK/Warning/Discard, or a failure.
 pub(crate) type CallResult = Result<fmi3Status, Failure>;
-
-/// Text of a panic payload.
-pub(crate) fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "non-string panic payload".into()
-    }
-}
 
 /// A C string for a message: interior NULs are shown as `\0`.
 pub(crate) fn c_text(s: &str) -> CString {
@@ -202,7 +175,7 @@ pub(crate) fn c_text(s: &str) -> CString {
 pub(crate) struct Logger {
     callback: Option<fmi3LogMessageCallback>,
     environment: fmi3InstanceEnvironment,
-    enabled: [bool; LogCategory::ALL.len()],
+    switches: LogSwitches,
 }
 
 impl Logger {
@@ -212,14 +185,11 @@ impl Logger {
         environment: fmi3InstanceEnvironment,
         logging_on: bool,
     ) -> Self {
-        let mut enabled = [logging_on; LogCategory::ALL.len()];
-        enabled[LogCategory::Error.index()] = true;
-        enabled[LogCategory::Fatal.index()] = true;
-        Self { callback, environment, enabled }
+        Self { callback, environment, switches: LogSwitches::new(logging_on) }
     }
 
     pub(crate) fn enabled(&self, category: LogCategory) -> bool {
-        self.callback.is_some() && self.enabled[category.index()]
+        self.callback.is_some() && self.switches.is_on(category)
     }
 
     /// Sends `message` if the category is on.
@@ -293,25 +263,15 @@ pub(crate) fn var_type_name(t: VarType) -> &'static str {
     }
 }
 
-/// Whether FMI 3.0 allows fmi3Set{Type} on `v` in `phase` (section 2.4.7, causality/initial;
-/// the same rules as FMI 2.0 for the causalities this layer has).
-fn settable(v: &Variable, phase: Phase) -> bool {
-    let not_constant = v.variability != Variability::Constant;
-    let initial = v.effective_initial();
-    match phase {
-        Phase::Instantiated => {
-            not_constant
-                && (v.causality == Causality::Input
-                    || matches!(initial, Some(Initial::Exact | Initial::Approx)))
+impl Phase {
+    /// The causality rules of fmi3Set{Type} (section 2.4.7) in this state.
+    fn setting_phase(self) -> SettingPhase {
+        match self {
+            Phase::Instantiated => SettingPhase::Instantiated,
+            Phase::InitializationMode => SettingPhase::Initialization,
+            Phase::StepMode => SettingPhase::Stepping,
+            _ => SettingPhase::Closed,
         }
-        Phase::InitializationMode => {
-            not_constant && (v.causality == Causality::Input || initial == Some(Initial::Exact))
-        }
-        Phase::StepMode => {
-            v.causality == Causality::Input
-                || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
-        }
-        _ => false,
     }
 }
 
@@ -338,10 +298,7 @@ impl<M: Model> Instance<M> {
                 api.allowed_names()
             )))
         } else {
-            match catch_unwind(AssertUnwindSafe(|| body(self))) {
-                Ok(result) => result,
-                Err(payload) => Err(error(format!("panic in model code: {}", panic_message(&*payload)))),
-            }
+            contain_panic(|| body(self))
         };
         match result {
             Ok(status) => status,
@@ -363,16 +320,7 @@ impl<M: Model> Instance<M> {
 
     /// The variable `vr`, which must have base type `t`.
     pub(crate) fn variable(&self, vr: u32, t: VarType) -> Result<&Variable, Failure> {
-        let v = self.iface.variable(vr).ok_or_else(|| error(format!("unknown value reference {vr}")))?;
-        if v.var_type != t {
-            return Err(error(format!(
-                "value reference {vr} (\"{}\") is a {} variable, not {}",
-                v.name,
-                var_type_name(v.var_type),
-                var_type_name(t)
-            )));
-        }
-        Ok(v)
+        typed_variable(&self.iface, vr, t, var_type_name)
     }
 
     /// A value reference used with a type this FMU has no variables of (Float32, Int8, String, ...).
@@ -396,19 +344,9 @@ impl<M: Model> Instance<M> {
     fn check_set(&self, vr: u32, t: VarType, value: Option<f64>) -> Result<(), Failure> {
         let phase = self.layer.phase;
         let v = self.variable(vr, t)?;
-        if vr == self.time_vr || !settable(v, phase) {
-            return Err(error(format!(
-                "\"{}\" (causality {:?}, variability {:?}) cannot be set in state {}",
-                v.name,
-                v.causality,
-                v.variability,
-                phase.name()
-            )));
-        }
-        if let Some(x) = value {
-            v.check_value(x).map_err(error)?;
-        }
-        Ok(())
+        // `time` is the layer's: it advances only by fmi3DoStep.
+        let allowed = vr != self.time_vr && settable(v, phase.setting_phase());
+        check_set(v, allowed, phase.name(), value)
     }
 
     pub(crate) fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
@@ -436,51 +374,25 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        for (vr, x) in vrs.iter().zip(values) {
-            self.check_set(*vr, VarType::Real, Some(*x))?;
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            self.model.set_real(*vr, *x)?;
-        }
+        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Real, Some(x));
+        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_real(vr, x))?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        for (vr, x) in vrs.iter().zip(values) {
-            self.check_set(*vr, VarType::Integer, Some(f64::from(*x)))?;
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            self.model.set_integer(*vr, *x)?;
-        }
+        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Integer, Some(f64::from(x)));
+        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_integer(vr, x))?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[u8]) -> CallResult {
-        for vr in vrs {
-            self.check_set(*vr, VarType::Boolean, None)?;
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            self.model.set_boolean(*vr, *x != 0)?;
-        }
+        let check = |inst: &Self, vr, _| inst.check_set(vr, VarType::Boolean, None);
+        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_boolean(vr, x != 0))?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> CallResult {
-        if categories.is_empty() {
-            self.logger.enabled = [on; LogCategory::ALL.len()];
-            return Ok(fmi3OK);
-        }
-        let mut picked = Vec::with_capacity(categories.len());
-        for name in categories {
-            let name = name.ok_or_else(|| error("a category name is NULL or not UTF-8"))?;
-            picked.push(LogCategory::from_name(name).ok_or_else(|| {
-                let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
-                error(format!("unknown log category \"{name}\" (known: {})", known.join(", ")))
-            })?);
-        }
-        for c in picked {
-            self.logger.enabled[c.index()] = on;
-        }
+        self.logger.switches.switch(on, categories)?;
         Ok(fmi3OK)
     }
 
@@ -491,18 +403,7 @@ impl<M: Model> Instance<M> {
         start: f64,
         stop: Option<f64>,
     ) -> CallResult {
-        if !start.is_finite() {
-            return Err(error(format!("startTime {start} is not finite")));
-        }
-        if let Some(stop) = stop {
-            if stop.is_nan() || stop < start {
-                return Err(error(format!("stopTime {stop} is before startTime {start}")));
-            }
-        }
-        if tolerance.is_some_and(|t| t.is_nan() || t <= 0.0) {
-            return Err(error("tolerance must be > 0"));
-        }
-        let experiment = Experiment { start_time: start, stop_time: stop, tolerance };
+        let experiment = checked_experiment(tolerance, start, stop)?;
         self.model.enter_initialization(&experiment)?;
         self.layer.experiment = experiment;
         self.layer.time = start;
@@ -545,40 +446,14 @@ impl<M: Model> Instance<M> {
                 self.layer.time
             )));
         }
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(error(format!("communicationStepSize must be finite and > 0, got {h}")));
-        }
-        let now = self.layer.time;
-        let tol = (1e-6 * h).max(8.0 * f64::EPSILON * now.abs().max(1.0));
-        let offset = (t - now).abs();
-        if offset.is_nan() || offset > tol {
-            return Err(error(format!(
-                "currentCommunicationPoint {t} does not match the FMU time {now} (tolerance {tol:e})"
-            )));
-        }
-        if !self.iface.info().capabilities.can_handle_variable_communication_step_size {
-            match self.layer.first_step {
-                Some(h0) if (h - h0).abs() > 1e-9 * h0 => {
-                    return Err(error(format!(
-                        "communicationStepSize {h} differs from the first step {h0} \
-                         (canHandleVariableCommunicationStepSize=false)"
-                    )))
-                }
-                _ => self.layer.first_step = Some(h),
-            }
-        }
-        // One clock, as in the FMI 2.0 layer: the step ends at the importer's point plus h.
-        let end = t + h;
-        if end == t {
-            return Err(error(format!(
-                "communicationStepSize {h} does not advance the FMU time {t} in floating point"
-            )));
-        }
-        if let Some(stop) = self.layer.experiment.stop_time {
-            if end > stop + tol {
-                return Err(error(format!("step to {end} goes beyond stopTime {stop}")));
-            }
-        }
+        let end = checked_step_end(
+            &self.iface,
+            &self.layer.experiment,
+            &mut self.layer.first_step,
+            self.layer.time,
+            t,
+            h,
+        )?;
         match self.model.do_step(t, h) {
             Ok(info) => {
                 for e in &info.events {
@@ -598,8 +473,7 @@ impl<M: Model> Instance<M> {
                 Ok(fmi3OK)
             }
             Err(StepError::Discard { message, last_successful_time }) => {
-                let reached =
-                    if last_successful_time.is_finite() { last_successful_time.clamp(t, end) } else { t };
+                let reached = discarded_at(last_successful_time, t, end);
                 self.layer.time = reached;
                 outcome.last_successful_time = reached;
                 self.log(
@@ -614,23 +488,8 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn get_output_derivatives(&self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
-        let max = self.iface.info().capabilities.max_output_derivative_order;
-        if max == 0 {
-            return Err(error("output derivatives are not supported (maxOutputDerivativeOrder=0)"));
-        }
-        for ((vr, order), slot) in vrs.iter().zip(orders).zip(out) {
-            let v = self.variable(*vr, VarType::Real)?;
-            if v.causality != Causality::Output {
-                return Err(error(format!("\"{}\" is not an output", v.name)));
-            }
-            if !(1..=max as i64).contains(&i64::from(*order)) {
-                return Err(error(format!(
-                    "derivative order {order} for \"{}\" is outside 1..={max} (maxOutputDerivativeOrder)",
-                    v.name
-                )));
-            }
-            *slot = self.model.get_real_output_derivative(*vr, *order as u32)?;
-        }
+        let read = |vr, order| self.model.get_real_output_derivative(vr, order);
+        output_derivatives(&self.iface, var_type_name, vrs, orders, out, read)?;
         Ok(fmi3OK)
     }
 }
