@@ -14,6 +14,7 @@ mod info;
 mod interface;
 mod model;
 mod state;
+pub mod state_frame;
 mod table;
 pub mod units;
 mod variable;
