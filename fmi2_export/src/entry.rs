@@ -8,37 +8,27 @@
 //! magic header), wrong call sequences and panics are reported as errors, never UB or unwinding.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use std::any::TypeId;
-use std::ffi::{c_char, CStr};
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
-use fmu_model::call::{check_capability, panic_message};
+use fmu_model::call::{check_capability, contain_panic};
 use fmu_model::{Interface, LogCategory, Model};
+
+use fmi_export_common::contain_unwind;
+use fmi_export_common::live::{free, free_state, into_pointer, live, live_state, store_state, LiveTag};
+use fmi_export_common::pointers::{out, slice, slice_mut};
+use fmi_export_common::text::{c_str, c_str_list, c_text};
 
 use crate::ffi::*;
 use crate::fmu_state::{self, Snapshot, SNAPSHOT_MAGIC};
 use crate::instance::{
-    api, c_text, error, Api, CallResult, Failure, Instance, LayerState, Logger, StatusAnswer, INSTANCE_MAGIC,
+    api, error, Api, CallResult, Failure, Instance, LayerState, Logger, StatusAnswer, INSTANCE_MAGIC,
 };
 use crate::uri::file_uri_to_path;
 
 /// The instance behind `c`, if it is a live instance of model `M`.
 unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
-    let p = c.cast::<Instance<M>>();
-    if p.is_null() || !p.is_aligned() {
-        return None;
-    }
-    // SAFETY: `p` is non-null and aligned; the importer passes a pointer from fmi2Instantiate.
-    // Only the repr(C) header is read before the type is confirmed.
-    unsafe {
-        if ptr::addr_of!((*p).magic).read() != INSTANCE_MAGIC
-            || ptr::addr_of!((*p).type_id).read() != TypeId::of::<M>()
-        {
-            return None;
-        }
-        Some(&mut *p)
-    }
+    // SAFETY: the importer passes a pointer from the instantiation function (FMI contract).
+    unsafe { live(c, LiveTag::new::<M>(INSTANCE_MAGIC)) }
 }
 
 /// Runs `body` on the instance `c` as function `api`; an invalid `c` gives fmi2Error.
@@ -48,78 +38,25 @@ fn with<M: Model>(
     body: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi2Status {
     // The instance-level call catches model panics; this outer guard covers the rest.
-    catch_unwind(AssertUnwindSafe(|| {
+    contain_unwind(fmi2Fatal, || {
         // SAFETY: see `instance`.
         match unsafe { instance::<M>(c) } {
             Some(inst) => inst.call(api, body),
             None => fmi2Error,
         }
-    }))
-    .unwrap_or(fmi2Fatal)
-}
-
-/// `n` elements at `p` as a slice; NULL is allowed only for `n == 0`.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(error(format!("{what} is NULL but the count is {n}")));
-    }
-    if !p.is_aligned() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(error(format!("{what} is misaligned or the count {n} is too large")));
-    }
-    // SAFETY: non-null, aligned, size in range; the importer guarantees `n` valid elements.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// Mutable variant of [`slice`].
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    // SAFETY: checked like `slice`; the importer guarantees `n` writable elements.
-    unsafe {
-        slice(p.cast_const(), n, what)?;
-        Ok(std::slice::from_raw_parts_mut(p, n))
-    }
-}
-
-/// A writable out-parameter.
-unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Failure> {
-    // SAFETY: as `slice_mut` with one element.
-    Ok(&mut unsafe { slice_mut(p, 1, what) }?[0])
+    })
 }
 
 /// The FMU state copy behind `s`, if it is a live copy of model `M`.
 unsafe fn snapshot<'a, M: Model>(s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, Failure> {
-    let p = s.cast::<Snapshot<M>>();
-    if p.is_null() {
-        return Err(error("FMUstate is NULL"));
-    }
-    // SAFETY: non-null; alignment checked before the header is read, then the type confirmed.
-    unsafe {
-        if !p.is_aligned()
-            || ptr::addr_of!((*p).magic).read() != SNAPSHOT_MAGIC
-            || ptr::addr_of!((*p).type_id).read() != TypeId::of::<M>()
-        {
-            return Err(error("FMUstate is not a live FMU state of this model (freed or foreign)"));
-        }
-        Ok(&mut *p)
-    }
+    // SAFETY: the importer passes a copy from this layer or NULL (FMI contract).
+    unsafe { live_state(s, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUstate") }
 }
 
 /// Stores `snap` in `*slot`: a new allocation if `*slot` is NULL, else overwriting that copy.
 unsafe fn store_snapshot<M: Model>(slot: *mut fmi2FMUstate, snap: Snapshot<M>) -> CallResult {
-    // SAFETY: `slot` is checked by `out`; an existing copy is validated by `snapshot`.
-    unsafe {
-        let slot = out(slot, "FMUstate")?;
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(snap)).cast();
-        } else {
-            *snapshot::<M>(*slot)? = snap;
-        }
-    }
+    // SAFETY: FMI contract for `slot` and `*slot`.
+    unsafe { store_state(slot, snap, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUstate") }?;
     Ok(fmi2OK)
 }
 
@@ -142,18 +79,9 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
 ) -> fmi2Status {
     with::<M>(c, api::fmi2SetDebugLogging, |inst| {
         // SAFETY: FMI contract; each entry is NULL or a C string.
-        let names = unsafe { slice(categories, n, "categories") }?;
-        let names: Vec<Option<&str>> = names
-            .iter()
-            .map(|&p| (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_str().ok()).flatten())
-            .collect();
+        let names = unsafe { c_str_list(categories.cast(), n, "categories") }?;
         inst.set_debug_logging(on != fmi2False, &names)
     })
-}
-
-unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
-    // SAFETY: FMI contract: NULL or a NUL-terminated string.
-    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_str().ok()).flatten()
 }
 
 /// fmi2Instantiate: checks type, GUID and arguments, then creates the model.
@@ -192,10 +120,10 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 fmu_type.0
             ));
         }
-        let iface = match catch_unwind(Interface::of::<M>) {
+        let iface = match contain_panic(|| Ok(Interface::of::<M>())) {
             Ok(Ok(iface)) => iface,
             Ok(Err(e)) => return fail(format!("the model's variable table is invalid: {e}")),
-            Err(p) => return fail(format!("panic in model code: {}", panic_message(&*p))),
+            Err(failure) => return fail(failure.message),
         };
         let Some(guid) = (unsafe { c_str(guid) }) else {
             return fail("fmuGUID is NULL or not UTF-8".into());
@@ -221,14 +149,12 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 path
             }
         };
-        let model = match catch_unwind(AssertUnwindSafe(|| M::instantiate(resource_dir.as_deref()))) {
-            Ok(Ok(m)) => m,
-            Ok(Err(e)) => return fail(e.message),
-            Err(p) => return fail(format!("panic in model code: {}", panic_message(&*p))),
+        let model = match contain_panic(|| Ok(M::instantiate(resource_dir.as_deref())?)) {
+            Ok(m) => m,
+            Err(failure) => return fail(failure.message),
         };
         let inst = Instance {
-            magic: INSTANCE_MAGIC,
-            type_id: TypeId::of::<M>(),
+            tag: LiveTag::new::<M>(INSTANCE_MAGIC),
             name: name_c.clone(),
             logger,
             iface,
@@ -244,20 +170,19 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 &format!("fmi2Instantiate: {} instantiated", inst.iface.info().model_identifier),
             );
         }
-        Box::into_raw(Box::new(inst)).cast()
+        into_pointer(inst)
     };
-    catch_unwind(AssertUnwindSafe(body)).unwrap_or(ptr::null_mut())
+    contain_unwind(ptr::null_mut(), body)
 }
 
 /// fmi2FreeInstance: frees the instance; NULL and unknown pointers are ignored.
 pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
+    contain_unwind((), || {
         // SAFETY: a live instance was allocated by `Box` in fmi2Instantiate.
         if let Some(inst) = unsafe { instance::<M>(c) } {
-            inst.magic = 0;
-            drop(unsafe { Box::from_raw(inst as *mut Instance<M>) });
+            unsafe { free(inst) };
         }
-    }));
+    });
 }
 
 /// fmi2SetupExperiment: stores tolerance, start and stop time.
@@ -390,17 +315,8 @@ pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -
 /// fmi2FreeFMUstate: frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.
 pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with::<M>(c, api::fmi2FreeFMUstate, |_inst| {
-        // SAFETY: FMI contract; the copy was allocated by `Box` in this module.
-        unsafe {
-            let slot = out(state, "FMUstate")?;
-            if slot.is_null() {
-                return Ok(fmi2OK);
-            }
-            let snap = snapshot::<M>(*slot)?;
-            snap.magic = 0;
-            drop(Box::from_raw(snap as *mut Snapshot<M>));
-            *slot = ptr::null_mut();
-        }
+        // SAFETY: FMI contract; the copy was allocated by `store_snapshot`.
+        unsafe { free_state::<Snapshot<M>>(state, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUstate") }?;
         Ok(fmi2OK)
     })
 }

@@ -4,8 +4,7 @@
 //! the layer fields are the state (u8), the clock, the last step status (i32), the last
 //! successful time (f64) and the terminated flag (u8).
 
-use std::any::TypeId;
-
+use fmi_export_common::live::{LiveTag, Tagged};
 use fmu_model::state_frame::{Clock, FrameId, FrameReader, FrameWriter};
 use fmu_model::{Interface, Model};
 
@@ -22,8 +21,7 @@ const STEP_STATUSES: [fmi2Status; 3] = [crate::ffi::fmi2OK, crate::ffi::fmi2Disc
 /// An FMU state copy: the model (cloned) and the layer state. `repr(C)` keeps the header first.
 #[repr(C)]
 pub(crate) struct Snapshot<M: Model> {
-    pub(crate) magic: u64,
-    pub(crate) type_id: TypeId,
+    pub(crate) tag: LiveTag,
     pub(crate) model: M,
     pub(crate) layer: LayerState,
     /// Serialized form, computed on first request (the copy never changes afterwards).
@@ -32,7 +30,14 @@ pub(crate) struct Snapshot<M: Model> {
 
 impl<M: Model> Snapshot<M> {
     pub(crate) fn new(model: M, layer: LayerState) -> Self {
-        Self { magic: SNAPSHOT_MAGIC, type_id: TypeId::of::<M>(), model, layer, bytes: None }
+        Self { tag: LiveTag::new::<M>(SNAPSHOT_MAGIC), model, layer, bytes: None }
+    }
+}
+
+// SAFETY: `repr(C)` with the tag as first field.
+unsafe impl<M: Model> Tagged for Snapshot<M> {
+    fn tag_mut(&mut self) -> &mut LiveTag {
+        &mut self.tag
     }
 }
 

@@ -1,7 +1,6 @@
 //! One FMU instance: the Co-Simulation state machine, logging and the checked operations.
 //! Everything here is safe Rust; raw pointers are handled in `entry`.
 
-use std::any::TypeId;
 use std::ffi::{c_char, CString};
 use std::path::PathBuf;
 
@@ -12,6 +11,9 @@ use fmu_model::call::{
 use fmu_model::{
     Causality, Experiment, Interface, LogCategory, Model, StepError, VarType, Variability, Variable,
 };
+
+use fmi_export_common::live::{LiveTag, Tagged};
+use fmi_export_common::text::c_text;
 
 use crate::ffi::*;
 
@@ -147,11 +149,6 @@ pub(crate) use fmu_model::call::{error, Failure};
 /// Result of an instance operation: fmi2OK/Warning/Discard, or a failure.
 pub(crate) type CallResult = Result<fmi2Status, Failure>;
 
-/// A C string for a message: interior NULs are shown as `\0`.
-pub(crate) fn c_text(s: &str) -> CString {
-    CString::new(s.replace('\0', "\\0")).unwrap_or_default()
-}
-
 /// The importer's logger with the per-category switches of fmi2SetDebugLogging.
 pub(crate) struct Logger {
     callback: Option<fmi2CallbackLogger>,
@@ -227,12 +224,11 @@ impl LayerState {
     }
 }
 
-/// An FMU instance. `repr(C)` keeps `magic` and `type_id` at the start, so a foreign or freed
-/// instance pointer is recognised (best effort) before anything else is read.
+/// An FMU instance. `repr(C)` keeps the tag at the start, so a foreign or freed instance
+/// pointer is recognised (best effort) before anything else is read.
 #[repr(C)]
 pub(crate) struct Instance<M: Model> {
-    pub(crate) magic: u64,
-    pub(crate) type_id: TypeId,
+    pub(crate) tag: LiveTag,
     pub(crate) name: CString,
     pub(crate) logger: Logger,
     pub(crate) iface: Interface,
@@ -260,6 +256,13 @@ impl Phase {
             Phase::StepComplete => SettingPhase::Stepping,
             _ => SettingPhase::Closed,
         }
+    }
+}
+
+// SAFETY: `repr(C)` with the tag as first field.
+unsafe impl<M: Model> Tagged for Instance<M> {
+    fn tag_mut(&mut self) -> &mut LiveTag {
+        &mut self.tag
     }
 }
 

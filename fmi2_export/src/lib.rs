@@ -5,7 +5,9 @@
 //! layer owns the C side: pointer and range checks, the calling-sequence state machine,
 //! causality/variability rules for setters, min/max checks, the GUID check, logging through
 //! the importer's logger (always as `"%s"`), panic containment, FMU-state copies and their
-//! versioned, checksummed serialization. This is the only crate of the project with `unsafe`.
+//! versioned, checksummed serialization. What it does like the FMI 3.0 layer is written once: the
+//! safe parts in `fmu_model` (`call`, `xml`, `state_frame`, `fmu_files`), the C-side parts in
+//! `fmi_export_common`. With those and `fmi3_export`, the only crates of the project with `unsafe`.
 #![warn(missing_docs)]
 
 #[doc(hidden)]

@@ -8,14 +8,16 @@
 //! magic header), wrong call sequences and panics are reported as errors, never UB or unwinding.
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use std::any::TypeId;
-use std::ffi::{c_char, CStr};
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 use std::ptr;
 
-use fmu_model::call::{check_capability, panic_message};
+use fmu_model::call::{check_capability, contain_panic};
 use fmu_model::{Interface, LogCategory, Model};
+
+use fmi_export_common::contain_unwind;
+use fmi_export_common::live::{free, free_state, into_pointer, live, live_state, store_state, LiveTag};
+use fmi_export_common::pointers::{out, slice, slice_mut};
+use fmi_export_common::text::{c_str, c_str_list};
 
 use crate::ffi::*;
 use crate::fmu_state::{self, Snapshot, SNAPSHOT_MAGIC};
@@ -26,20 +28,8 @@ use crate::model_description::{instantiation_token, interface_with_time, time_va
 
 /// The instance behind `c`, if it is a live instance of model `M`.
 unsafe fn instance<'a, M: Model>(c: fmi3Instance) -> Option<&'a mut Instance<M>> {
-    let p = c.cast::<Instance<M>>();
-    if p.is_null() || !p.is_aligned() {
-        return None;
-    }
-    // SAFETY: `p` is non-null and aligned; the importer passes a pointer from
-    // fmi3InstantiateCoSimulation. Only the repr(C) header is read before the type is confirmed.
-    unsafe {
-        if ptr::addr_of!((*p).magic).read() != INSTANCE_MAGIC
-            || ptr::addr_of!((*p).type_id).read() != TypeId::of::<M>()
-        {
-            return None;
-        }
-        Some(&mut *p)
-    }
+    // SAFETY: the importer passes a pointer from the instantiation function (FMI contract).
+    unsafe { live(c, LiveTag::new::<M>(INSTANCE_MAGIC)) }
 }
 
 /// Runs `body` on the instance `c` as function `api`; an invalid `c` gives fmi3Error.
@@ -49,47 +39,13 @@ fn with<M: Model>(
     body: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi3Status {
     // The instance-level call catches model panics; this outer guard covers the rest.
-    catch_unwind(AssertUnwindSafe(|| {
+    contain_unwind(fmi3Fatal, || {
         // SAFETY: see `instance`.
         match unsafe { instance::<M>(c) } {
             Some(inst) => inst.call(api, body),
             None => fmi3Error,
         }
-    }))
-    .unwrap_or(fmi3Fatal)
-}
-
-/// `n` elements at `p` as a slice; NULL is allowed only for `n == 0`.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(error(format!("{what} is NULL but the count is {n}")));
-    }
-    if !p.is_aligned() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(error(format!("{what} is misaligned or the count {n} is too large")));
-    }
-    // SAFETY: non-null, aligned, size in range; the importer guarantees `n` valid elements.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// Mutable variant of [`slice`].
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    // SAFETY: checked like `slice`; the importer guarantees `n` writable elements.
-    unsafe {
-        slice(p.cast_const(), n, what)?;
-        Ok(std::slice::from_raw_parts_mut(p, n))
-    }
-}
-
-/// A writable out-parameter.
-unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Failure> {
-    // SAFETY: as `slice_mut` with one element.
-    Ok(&mut unsafe { slice_mut(p, 1, what) }?[0])
+    })
 }
 
 /// Scalar variables only: one value per value reference.
@@ -104,39 +60,15 @@ fn check_counts(n_vr: usize, n_values: usize) -> Result<(), Failure> {
 
 /// The FMU state copy behind `s`, if it is a live copy of model `M`.
 unsafe fn snapshot<'a, M: Model>(s: fmi3FMUState) -> Result<&'a mut Snapshot<M>, Failure> {
-    let p = s.cast::<Snapshot<M>>();
-    if p.is_null() {
-        return Err(error("FMUState is NULL"));
-    }
-    // SAFETY: non-null; alignment checked before the header is read, then the type confirmed.
-    unsafe {
-        if !p.is_aligned()
-            || ptr::addr_of!((*p).magic).read() != SNAPSHOT_MAGIC
-            || ptr::addr_of!((*p).type_id).read() != TypeId::of::<M>()
-        {
-            return Err(error("FMUState is not a live FMU state of this model (freed or foreign)"));
-        }
-        Ok(&mut *p)
-    }
+    // SAFETY: the importer passes a copy from this layer or NULL (FMI contract).
+    unsafe { live_state(s, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUState") }
 }
 
 /// Stores `snap` in `*slot`: a new allocation if `*slot` is NULL, else overwriting that copy.
 unsafe fn store_snapshot<M: Model>(slot: *mut fmi3FMUState, snap: Snapshot<M>) -> CallResult {
-    // SAFETY: `slot` is checked by `out`; an existing copy is validated by `snapshot`.
-    unsafe {
-        let slot = out(slot, "FMUState")?;
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(snap)).cast();
-        } else {
-            *snapshot::<M>(*slot)? = snap;
-        }
-    }
+    // SAFETY: FMI contract for `slot` and `*slot`.
+    unsafe { store_state(slot, snap, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUState") }?;
     Ok(fmi3OK)
-}
-
-unsafe fn c_str<'a>(p: fmi3String) -> Option<&'a str> {
-    // SAFETY: FMI contract: NULL or a NUL-terminated string.
-    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p.cast::<c_char>()) }.to_str().ok()).flatten()
 }
 
 /// fmi3GetVersion: `"3.0"`.
@@ -153,8 +85,7 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
 ) -> fmi3Status {
     with::<M>(c, api::fmi3SetDebugLogging, |inst| {
         // SAFETY: FMI contract; each entry is NULL or a C string.
-        let names = unsafe { slice(categories, n, "categories") }?;
-        let names: Vec<Option<&str>> = names.iter().map(|&p| unsafe { c_str(p) }).collect();
+        let names = unsafe { c_str_list(categories.cast(), n, "categories") }?;
         inst.set_debug_logging(on, &names)
     })
 }
@@ -184,7 +115,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
     environment: fmi3InstanceEnvironment,
     log_message: Option<fmi3LogMessageCallback>,
 ) -> fmi3Instance {
-    catch_unwind(|| {
+    contain_unwind(ptr::null_mut(), || {
         refuse_instantiation(
             log_message,
             environment,
@@ -192,7 +123,6 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
             "Model Exchange is not supported: this FMU implements Co-Simulation only",
         )
     })
-    .unwrap_or(ptr::null_mut())
 }
 
 /// fmi3InstantiateScheduledExecution: NULL (this FMU is Co-Simulation only).
@@ -208,7 +138,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
     _lock: Option<fmi3LockPreemptionCallback>,
     _unlock: Option<fmi3UnlockPreemptionCallback>,
 ) -> fmi3Instance {
-    catch_unwind(|| {
+    contain_unwind(ptr::null_mut(), || {
         refuse_instantiation(
             log_message,
             environment,
@@ -216,7 +146,6 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
             "Scheduled Execution is not supported: this FMU implements Co-Simulation only",
         )
     })
-    .unwrap_or(ptr::null_mut())
 }
 
 /// fmi3InstantiateCoSimulation: checks the token and arguments, then creates the model.
@@ -243,7 +172,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
             ptr::null_mut()
         };
         // SAFETY: FMI contract for every pointer argument.
-        let name = unsafe { c_str(instance_name) }.unwrap_or("");
+        let name = unsafe { c_str(instance_name.cast()) }.unwrap_or("");
         if name.is_empty() {
             return fail("instanceName must be a non-empty UTF-8 string".into());
         }
@@ -261,15 +190,15 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
                 "{n_required_intermediate} required intermediate variables, but this FMU provides no intermediate update (providesIntermediateUpdate=false)"
             ));
         }
-        let (iface, time_vr) = match catch_unwind(Interface::of::<M>) {
+        let (iface, time_vr) = match contain_panic(|| Ok(Interface::of::<M>())) {
             Ok(Ok(model)) => match interface_with_time(&model) {
                 Ok(iface) => (iface, time_value_reference(&model)),
                 Err(e) => return fail(format!("the model's variable table with `time` is invalid: {e}")),
             },
             Ok(Err(e)) => return fail(format!("the model's variable table is invalid: {e}")),
-            Err(p) => return fail(format!("panic in model code: {}", panic_message(&*p))),
+            Err(failure) => return fail(failure.message),
         };
-        let Some(token) = (unsafe { c_str(token) }) else {
+        let Some(token) = (unsafe { c_str(token.cast()) }) else {
             return fail("instantiationToken is NULL or not UTF-8".into());
         };
         let own_token = instantiation_token(&iface);
@@ -279,18 +208,16 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
             ));
         }
         // FMI 3.0 passes the resources folder as a native path, not a URI.
-        let resource_dir = match unsafe { c_str(resource_path) } {
+        let resource_dir = match unsafe { c_str(resource_path.cast()) } {
             Some(path) if !path.is_empty() => Some(PathBuf::from(path)),
             _ => None,
         };
-        let model = match catch_unwind(AssertUnwindSafe(|| M::instantiate(resource_dir.as_deref()))) {
-            Ok(Ok(m)) => m,
-            Ok(Err(e)) => return fail(e.message),
-            Err(p) => return fail(format!("panic in model code: {}", panic_message(&*p))),
+        let model = match contain_panic(|| Ok(M::instantiate(resource_dir.as_deref())?)) {
+            Ok(m) => m,
+            Err(failure) => return fail(failure.message),
         };
         let inst = Instance {
-            magic: INSTANCE_MAGIC,
-            type_id: TypeId::of::<M>(),
+            tag: LiveTag::new::<M>(INSTANCE_MAGIC),
             logger,
             iface,
             time_vr,
@@ -309,20 +236,19 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
                 ),
             );
         }
-        Box::into_raw(Box::new(inst)).cast()
+        into_pointer(inst)
     };
-    catch_unwind(AssertUnwindSafe(body)).unwrap_or(ptr::null_mut())
+    contain_unwind(ptr::null_mut(), body)
 }
 
 /// fmi3FreeInstance: frees the instance; NULL and unknown pointers are ignored.
 pub unsafe fn fmi3FreeInstance<M: Model>(c: fmi3Instance) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
+    contain_unwind((), || {
         // SAFETY: a live instance was allocated by `Box` in fmi3InstantiateCoSimulation.
         if let Some(inst) = unsafe { instance::<M>(c) } {
-            inst.magic = 0;
-            drop(unsafe { Box::from_raw(inst as *mut Instance<M>) });
+            unsafe { free(inst) };
         }
-    }));
+    });
 }
 
 /// fmi3EnterInitializationMode: stores tolerance, start and stop time.
@@ -607,17 +533,8 @@ pub unsafe fn fmi3SetFMUState<M: Model>(c: fmi3Instance, state: fmi3FMUState) ->
 /// fmi3FreeFMUState: frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.
 pub unsafe fn fmi3FreeFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     with::<M>(c, api::fmi3FreeFMUState, |_inst| {
-        // SAFETY: FMI contract; the copy was allocated by `Box` in this module.
-        unsafe {
-            let slot = out(state, "FMUState")?;
-            if slot.is_null() {
-                return Ok(fmi3OK);
-            }
-            let snap = snapshot::<M>(*slot)?;
-            snap.magic = 0;
-            drop(Box::from_raw(snap as *mut Snapshot<M>));
-            *slot = ptr::null_mut();
-        }
+        // SAFETY: FMI contract; the copy was allocated by `store_snapshot`.
+        unsafe { free_state::<Snapshot<M>>(state, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUState") }?;
         Ok(fmi3OK)
     })
 }

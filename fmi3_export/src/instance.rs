@@ -1,8 +1,6 @@
 //! One FMU instance: the FMI 3.0 Co-Simulation state machine, logging and the checked
 //! operations. Everything here is safe Rust; raw pointers are handled in `entry`.
 
-use std::any::TypeId;
-use std::ffi::CString;
 use std::path::PathBuf;
 
 use fmu_model::call::{
@@ -10,6 +8,9 @@ use fmu_model::call::{
     set_all, settable, typed_variable, LogSwitches, SettingPhase,
 };
 use fmu_model::{Experiment, Interface, LogCategory, Model, StepError, VarType, Variable};
+
+use fmi_export_common::live::{LiveTag, Tagged};
+use fmi_export_common::text::c_text;
 
 use crate::ffi::*;
 
@@ -166,11 +167,6 @@ pub(crate) use fmu_model::call::{error, Failure};
 /// Result of an instance operation: fmi3OK/Warning/Discard, or a failure.
 pub(crate) type CallResult = Result<fmi3Status, Failure>;
 
-/// A C string for a message: interior NULs are shown as `\0`.
-pub(crate) fn c_text(s: &str) -> CString {
-    CString::new(s.replace('\0', "\\0")).unwrap_or_default()
-}
-
 /// The importer's logMessage callback with the per-category switches of fmi3SetDebugLogging.
 pub(crate) struct Logger {
     callback: Option<fmi3LogMessageCallback>,
@@ -235,12 +231,11 @@ pub(crate) struct StepOutcome {
     pub(crate) last_successful_time: f64,
 }
 
-/// An FMU instance. `repr(C)` keeps `magic` and `type_id` at the start, so a foreign or freed
-/// instance pointer is recognised (best effort) before anything else is read.
+/// An FMU instance. `repr(C)` keeps the tag at the start, so a foreign or freed instance
+/// pointer is recognised (best effort) before anything else is read.
 #[repr(C)]
 pub(crate) struct Instance<M: Model> {
-    pub(crate) magic: u64,
-    pub(crate) type_id: TypeId,
+    pub(crate) tag: LiveTag,
     pub(crate) logger: Logger,
     /// The model's variables and the layer's `time`.
     pub(crate) iface: Interface,
@@ -272,6 +267,13 @@ impl Phase {
             Phase::StepMode => SettingPhase::Stepping,
             _ => SettingPhase::Closed,
         }
+    }
+}
+
+// SAFETY: `repr(C)` with the tag as first field.
+unsafe impl<M: Model> Tagged for Instance<M> {
+    fn tag_mut(&mut self) -> &mut LiveTag {
+        &mut self.tag
     }
 }
 

@@ -7,7 +7,8 @@
 //! rules for setters, min/max checks, the instantiation token check, logging through the
 //! importer's callback, panic containment, FMU-state copies and their versioned, checksummed
 //! serialization, and the independent variable `time` FMI 3.0 requires. With `fmi2_export`,
-//! the only crates of the project with `unsafe`.
+//! the only crates of the project with `unsafe`. What it does like the FMI 2.0 layer is written
+//! once, in `fmu_model` (safe) and `fmi_export_common` (C side).
 #![warn(missing_docs)]
 
 #[doc(hidden)]
