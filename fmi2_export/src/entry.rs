@@ -16,6 +16,7 @@ use fmu_model::{Interface, LogCategory, Model};
 use fmi_export_common::contain_unwind;
 use fmi_export_common::live::{free, free_state, into_pointer, live, live_state, store_state, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
+use fmi_export_common::state_copy::write_serialized;
 use fmi_export_common::text::{c_str, c_str_list, c_text};
 
 use crate::ffi::*;
@@ -294,7 +295,7 @@ pub unsafe fn fmi2SetString<M: Model>(
 pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with::<M>(c, api::fmi2GetFMUstate, |inst| {
         check_capability(inst.iface.info().capabilities.can_get_and_set_fmu_state, "canGetAndSetFMUstate")?;
-        let snap = Snapshot::new(inst.model.clone(), inst.layer);
+        let snap = Snapshot::new(SNAPSHOT_MAGIC, inst.model.clone(), inst.layer);
         // SAFETY: FMI contract.
         unsafe { store_snapshot(state, snap) }
     })
@@ -324,10 +325,7 @@ pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUst
 /// The serialized bytes of a copy (computed once).
 fn snapshot_bytes<'a, M: Model>(inst: &Instance<M>, snap: &'a mut Snapshot<M>) -> Result<&'a [u8], Failure> {
     check_capability(inst.iface.info().capabilities.can_serialize_fmu_state, "canSerializeFMUstate")?;
-    if snap.bytes.is_none() {
-        snap.bytes = Some(fmu_state::serialize(&inst.iface, &inst.guid, snap)?);
-    }
-    Ok(snap.bytes.as_deref().unwrap_or_default())
+    snap.serialized(|snap| fmu_state::serialize(&inst.iface, &inst.guid, snap))
 }
 
 /// fmi2SerializedFMUstateSize.
@@ -355,12 +353,8 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
         // SAFETY: validated by `snapshot`.
         let snap = unsafe { snapshot::<M>(state)? };
         let bytes = snapshot_bytes(inst, snap)?;
-        if size != bytes.len() {
-            return Err(error(format!("size {size} does not match the serialized size {}", bytes.len())));
-        }
         // SAFETY: FMI contract: `size` writable bytes.
-        let dst = unsafe { slice_mut(buffer.cast::<u8>(), size, "serializedState")? };
-        dst.copy_from_slice(bytes);
+        unsafe { write_serialized(bytes, buffer.cast::<u8>(), size) }?;
         Ok(fmi2OK)
     })
 }
@@ -379,8 +373,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
         let (layer, payload) = fmu_state::parse(&inst.iface, &inst.guid, bytes)?;
         let mut model = inst.model.clone();
         model.restore_state(payload)?;
-        let mut snap = Snapshot::new(model, layer);
-        snap.bytes = Some(bytes.to_vec());
+        let snap = Snapshot::new(SNAPSHOT_MAGIC, model, layer).with_bytes(bytes.to_vec());
         // SAFETY: FMI contract.
         unsafe { store_snapshot(state, snap) }
     })

@@ -4,7 +4,7 @@
 //! the layer fields are the state (u8), the clock, the last step status (i32), the last
 //! successful time (f64) and the terminated flag (u8).
 
-use fmi_export_common::live::{LiveTag, Tagged};
+use fmi_export_common::state_copy::StateCopy;
 use fmu_model::state_frame::{Clock, FrameId, FrameReader, FrameWriter};
 use fmu_model::{Interface, Model};
 
@@ -18,28 +18,8 @@ const FORMAT_VERSION: u16 = 1;
 /// The statuses a layer can record for the last fmi2DoStep.
 const STEP_STATUSES: [fmi2Status; 3] = [crate::ffi::fmi2OK, crate::ffi::fmi2Discard, crate::ffi::fmi2Error];
 
-/// An FMU state copy: the model (cloned) and the layer state. `repr(C)` keeps the header first.
-#[repr(C)]
-pub(crate) struct Snapshot<M: Model> {
-    pub(crate) tag: LiveTag,
-    pub(crate) model: M,
-    pub(crate) layer: LayerState,
-    /// Serialized form, computed on first request (the copy never changes afterwards).
-    pub(crate) bytes: Option<Vec<u8>>,
-}
-
-impl<M: Model> Snapshot<M> {
-    pub(crate) fn new(model: M, layer: LayerState) -> Self {
-        Self { tag: LiveTag::new::<M>(SNAPSHOT_MAGIC), model, layer, bytes: None }
-    }
-}
-
-// SAFETY: `repr(C)` with the tag as first field.
-unsafe impl<M: Model> Tagged for Snapshot<M> {
-    fn tag_mut(&mut self) -> &mut LiveTag {
-        &mut self.tag
-    }
-}
+/// An FMU state copy: the model (cloned) and the layer state.
+pub(crate) type Snapshot<M> = StateCopy<M, LayerState>;
 
 fn frame_id<'a>(iface: &'a Interface, guid: &'a str) -> FrameId<'a> {
     FrameId {
@@ -160,7 +140,7 @@ mod tests {
 
     fn bytes_of(layer: LayerState) -> Vec<u8> {
         let iface = Interface::of::<Empty>().unwrap();
-        serialize(&iface, "{guid}", &Snapshot::new(Empty, layer)).unwrap()
+        serialize(&iface, "{guid}", &Snapshot::new(SNAPSHOT_MAGIC, Empty, layer)).unwrap()
     }
 
     #[test]

@@ -17,6 +17,7 @@ use fmu_model::{Interface, LogCategory, Model};
 use fmi_export_common::contain_unwind;
 use fmi_export_common::live::{free, free_state, into_pointer, live, live_state, store_state, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
+use fmi_export_common::state_copy::write_serialized;
 use fmi_export_common::text::{c_str, c_str_list};
 
 use crate::ffi::*;
@@ -512,7 +513,7 @@ pub unsafe fn fmi3SetClock<M: Model>(
 pub unsafe fn fmi3GetFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     with::<M>(c, api::fmi3GetFMUState, |inst| {
         check_capability(inst.iface.info().capabilities.can_get_and_set_fmu_state, "canGetAndSetFMUState")?;
-        let snap = Snapshot::new(inst.model.clone(), inst.layer);
+        let snap = Snapshot::new(SNAPSHOT_MAGIC, inst.model.clone(), inst.layer);
         // SAFETY: FMI contract.
         unsafe { store_snapshot(state, snap) }
     })
@@ -542,10 +543,7 @@ pub unsafe fn fmi3FreeFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUSta
 /// The serialized bytes of a copy (computed once).
 fn snapshot_bytes<'a, M: Model>(inst: &Instance<M>, snap: &'a mut Snapshot<M>) -> Result<&'a [u8], Failure> {
     check_capability(inst.iface.info().capabilities.can_serialize_fmu_state, "canSerializeFMUState")?;
-    if snap.bytes.is_none() {
-        snap.bytes = Some(fmu_state::serialize(&inst.iface, &inst.token, snap)?);
-    }
-    Ok(snap.bytes.as_deref().unwrap_or_default())
+    snap.serialized(|snap| fmu_state::serialize(&inst.iface, &inst.token, snap))
 }
 
 /// fmi3SerializedFMUStateSize.
@@ -573,12 +571,8 @@ pub unsafe fn fmi3SerializeFMUState<M: Model>(
         // SAFETY: validated by `snapshot`.
         let snap = unsafe { snapshot::<M>(state)? };
         let bytes = snapshot_bytes(inst, snap)?;
-        if size != bytes.len() {
-            return Err(error(format!("size {size} does not match the serialized size {}", bytes.len())));
-        }
         // SAFETY: FMI contract: `size` writable bytes.
-        let dst = unsafe { slice_mut(buffer, size, "serializedState")? };
-        dst.copy_from_slice(bytes);
+        unsafe { write_serialized(bytes, buffer, size) }?;
         Ok(fmi3OK)
     })
 }
@@ -597,8 +591,7 @@ pub unsafe fn fmi3DeserializeFMUState<M: Model>(
         let (layer, payload) = fmu_state::parse(&inst.iface, &inst.token, bytes)?;
         let mut model = inst.model.clone();
         model.restore_state(payload)?;
-        let mut snap = Snapshot::new(model, layer);
-        snap.bytes = Some(bytes.to_vec());
+        let snap = Snapshot::new(SNAPSHOT_MAGIC, model, layer).with_bytes(bytes.to_vec());
         // SAFETY: FMI contract.
         unsafe { store_snapshot(state, snap) }
     })

@@ -4,7 +4,7 @@
 //! 2.0 build's bytes are refused) and the instantiation token; the layer fields are the state
 //! (u8), the clock and the terminate request (u8).
 
-use fmi_export_common::live::{LiveTag, Tagged};
+use fmi_export_common::state_copy::StateCopy;
 use fmu_model::state_frame::{Clock, FrameId, FrameReader, FrameWriter};
 use fmu_model::{Interface, Model};
 
@@ -15,28 +15,8 @@ pub(crate) const SNAPSHOT_MAGIC: u64 = u64::from_be_bytes(*b"FMI3STAT");
 const FILE_MAGIC: &[u8; 8] = b"FMI3RSST";
 const FORMAT_VERSION: u16 = 1;
 
-/// An FMU state copy: the model (cloned) and the layer state. `repr(C)` keeps the header first.
-#[repr(C)]
-pub(crate) struct Snapshot<M: Model> {
-    pub(crate) tag: LiveTag,
-    pub(crate) model: M,
-    pub(crate) layer: LayerState,
-    /// Serialized form, computed on first request (the copy never changes afterwards).
-    pub(crate) bytes: Option<Vec<u8>>,
-}
-
-impl<M: Model> Snapshot<M> {
-    pub(crate) fn new(model: M, layer: LayerState) -> Self {
-        Self { tag: LiveTag::new::<M>(SNAPSHOT_MAGIC), model, layer, bytes: None }
-    }
-}
-
-// SAFETY: `repr(C)` with the tag as first field.
-unsafe impl<M: Model> Tagged for Snapshot<M> {
-    fn tag_mut(&mut self) -> &mut LiveTag {
-        &mut self.tag
-    }
-}
+/// An FMU state copy: the model (cloned) and the layer state.
+pub(crate) type Snapshot<M> = StateCopy<M, LayerState>;
 
 fn frame_id<'a>(iface: &'a Interface, token: &'a str) -> FrameId<'a> {
     FrameId {
@@ -141,7 +121,7 @@ mod tests {
 
     fn bytes_of(layer: LayerState) -> Vec<u8> {
         let iface = Interface::of::<Empty>().unwrap();
-        serialize(&iface, "{token}", &Snapshot::new(Empty, layer)).unwrap()
+        serialize(&iface, "{token}", &Snapshot::new(SNAPSHOT_MAGIC, Empty, layer)).unwrap()
     }
 
     #[test]

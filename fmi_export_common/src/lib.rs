@@ -9,6 +9,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 pub mod live;
 pub mod pointers;
+pub mod state_copy;
 pub mod text;
 
 /// Runs `body` and gives `fallback` if it panics: the last guard of a C entry point, since
