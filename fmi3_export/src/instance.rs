@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use fmu_model::call::{
     check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, output_derivatives,
-    set_all, settable, typed_variable, LogSwitches, SettingPhase,
+    set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
 };
 use fmu_model::{Experiment, Interface, LogCategory, Model, StepError, VarType, Variable};
 
@@ -45,12 +45,8 @@ impl Phase {
     }
 }
 
-/// An FMI function: its name and the states it may be called in.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Api {
-    pub(crate) name: &'static str,
-    allowed: u8,
-}
+/// An FMI function: its name and the states (bits of [`Phase`]) it may be called in.
+pub(crate) type Api = Function;
 
 const INST: u8 = Phase::Instantiated as u8;
 const INIT: u8 = Phase::InitializationMode as u8;
@@ -68,7 +64,7 @@ macro_rules! apis {
         #[allow(non_upper_case_globals)]
         pub(crate) mod api {
             use super::*;
-            $(pub(crate) const $name: Api = Api { name: stringify!($name), allowed: $mask };)*
+            $(pub(crate) const $name: Api = Api::new(stringify!($name), $mask);)*
         }
     };
 }
@@ -144,22 +140,6 @@ apis! {
     fmi3GetOutputDerivatives: STEP | TERM;
     fmi3DoStep: STEP;
     fmi3ActivateModelPartition: ANY_BUT_FATAL;
-}
-
-impl Api {
-    fn allows(self, phase: Phase) -> bool {
-        self.allowed & phase as u8 != 0
-    }
-
-    /// The states this function may be called in, for messages.
-    fn allowed_names(self) -> String {
-        let names: Vec<&str> = Phase::ALL.iter().filter(|p| self.allows(**p)).map(|p| p.name()).collect();
-        if names.is_empty() {
-            "none".into()
-        } else {
-            names.join(", ")
-        }
-    }
 }
 
 pub(crate) use fmu_model::call::{error, Failure};
@@ -293,15 +273,10 @@ impl<M: Model> Instance<M> {
                 &format!("{} (state {})", api.name, self.layer.phase.name()),
             );
         }
-        let result = if !api.allows(self.layer.phase) {
-            Err(error(format!(
-                "not allowed in state {} (allowed in: {})",
-                self.layer.phase.name(),
-                api.allowed_names()
-            )))
-        } else {
-            contain_panic(|| body(self))
-        };
+        let phase = self.layer.phase;
+        let states = Phase::ALL.map(|p| (p as u8, p.name()));
+        let result =
+            api.check_state((phase as u8, phase.name()), &states).and_then(|()| contain_panic(|| body(self)));
         match result {
             Ok(status) => status,
             Err(failure) => self.fail(api, failure),

@@ -42,6 +42,39 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> String {
     }
 }
 
+/// An FMI function as the state check sees it: its name and the states it may be called in,
+/// a bit set over the standard's state machine (each layer gives its states their bits).
+#[derive(Debug, Clone, Copy)]
+pub struct Function {
+    /// The function's name in the standard, e.g. `fmi2DoStep`.
+    pub name: &'static str,
+    allowed: u8,
+}
+
+impl Function {
+    /// Function `name`, callable in the states of the bit set `allowed`.
+    pub const fn new(name: &'static str, allowed: u8) -> Self {
+        Self { name, allowed }
+    }
+
+    /// Whether the function may be called in the state with bit `state`.
+    pub fn allows(self, state: u8) -> bool {
+        self.allowed & state != 0
+    }
+
+    /// Refuses a call in `state` (bit and name) unless it is allowed there; `states` lists
+    /// every state of the machine (bit, name) to tell the importer where it is allowed.
+    pub fn check_state(self, state: (u8, &str), states: &[(u8, &str)]) -> Result<(), Failure> {
+        if self.allows(state.0) {
+            return Ok(());
+        }
+        let names: Vec<&str> =
+            states.iter().filter(|(bit, _)| self.allows(*bit)).map(|(_, name)| *name).collect();
+        let allowed = if names.is_empty() { "none".to_string() } else { names.join(", ") };
+        Err(error(format!("not allowed in state {} (allowed in: {allowed})", state.1)))
+    }
+}
+
 /// Runs model code so that a panic becomes a failure of the call instead of unwinding into C.
 pub fn contain_panic<T>(body: impl FnOnce() -> Result<T, Failure>) -> Result<T, Failure> {
     match catch_unwind(AssertUnwindSafe(body)) {
