@@ -85,43 +85,14 @@ pub(crate) fn parse<'a>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmu_model::{ModelError, ModelInfo, StepError, StepInfo, Variable};
-    use std::path::Path;
 
     /// A model with no variables: the header is all that is tested here.
-    #[derive(Clone)]
-    struct Empty;
-
-    impl Model for Empty {
-        fn info() -> ModelInfo {
-            ModelInfo::new("Empty", "Empty")
-        }
-        fn variables() -> Vec<Variable> {
-            Vec::new()
-        }
-        fn instantiate(_: Option<&Path>) -> Result<Self, ModelError> {
-            Ok(Empty)
-        }
-        fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
-            Err(ModelError::unknown_vr(vr))
-        }
-        fn set_real(&mut self, vr: u32, _: f64) -> Result<(), ModelError> {
-            Err(ModelError::unknown_vr(vr))
-        }
-        fn do_step(&mut self, _: f64, _: f64) -> Result<StepInfo, StepError> {
-            Ok(StepInfo::default())
-        }
-        fn state_bytes(&self) -> Result<Vec<u8>, ModelError> {
-            Ok(Vec::new())
-        }
-        fn restore_state(&mut self, _: &[u8]) -> Result<(), ModelError> {
-            Ok(())
-        }
-    }
+    type Empty = fmi_test_harness::EmptyModel;
 
     fn bytes_of(layer: LayerState) -> Vec<u8> {
         let iface = Interface::of::<Empty>().unwrap();
-        serialize(&iface, "{token}", &Snapshot::new(SNAPSHOT_MAGIC, Empty, layer)).unwrap()
+        serialize(&iface, "{token}", &Snapshot::new(SNAPSHOT_MAGIC, fmi_test_harness::EmptyModel, layer))
+            .unwrap()
     }
 
     #[test]

@@ -13,6 +13,7 @@
 
 mod archive;
 mod cdylib;
+mod empty_model;
 pub mod fmi3;
 mod functions;
 mod instance;
@@ -27,6 +28,7 @@ use std::path::Path;
 
 pub use archive::write_fmu;
 pub use cdylib::{build_cdylib, BuildError};
+pub use empty_model::EmptyModel;
 pub use fmi2_export;
 pub use fmi3_export;
 pub use functions::{Functions, FUNCTION_NAMES};
