@@ -10,19 +10,20 @@
 
 use std::ptr;
 
-use fmu_model::call::{check_capability, contain_panic};
+use fmu_model::call::contain_panic;
 use fmu_model::{Interface, LogCategory, Model};
 
 use fmi_export_common::contain_unwind;
-use fmi_export_common::live::{free, free_state, into_pointer, live, live_state, store_state, LiveTag};
+use fmi_export_common::live::{free, into_pointer, live, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
-use fmi_export_common::state_copy::write_serialized;
+use fmi_export_common::state_copy::{
+    deserialize_state, free_state_copy, get_state, serialize_state, serialized_size, set_state,
+};
 use fmi_export_common::text::{c_str, c_str_list, c_text};
 
 use crate::ffi::*;
-use crate::fmu_state::{self, Snapshot, SNAPSHOT_MAGIC};
 use crate::instance::{
-    api, error, Api, CallResult, Failure, Instance, LayerState, Logger, StatusAnswer, INSTANCE_MAGIC,
+    api, error, Api, CallResult, Instance, LayerState, Logger, StatusAnswer, INSTANCE_MAGIC,
 };
 use crate::uri::file_uri_to_path;
 
@@ -46,19 +47,6 @@ fn with<M: Model>(
             None => fmi2Error,
         }
     })
-}
-
-/// The FMU state copy behind `s`, if it is a live copy of model `M`.
-unsafe fn snapshot<'a, M: Model>(s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, Failure> {
-    // SAFETY: the importer passes a copy from this layer or NULL (FMI contract).
-    unsafe { live_state(s, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUstate") }
-}
-
-/// Stores `snap` in `*slot`: a new allocation if `*slot` is NULL, else overwriting that copy.
-unsafe fn store_snapshot<M: Model>(slot: *mut fmi2FMUstate, snap: Snapshot<M>) -> CallResult {
-    // SAFETY: FMI contract for `slot` and `*slot`.
-    unsafe { store_state(slot, snap, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUstate") }?;
-    Ok(fmi2OK)
 }
 
 /// fmi2GetTypesPlatform: `"default"`.
@@ -294,21 +282,17 @@ pub unsafe fn fmi2SetString<M: Model>(
 /// fmi2GetFMUstate: a copy of model and layer state (new, or overwriting `*state`).
 pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with::<M>(c, api::fmi2GetFMUstate, |inst| {
-        check_capability(inst.iface.info().capabilities.can_get_and_set_fmu_state, "canGetAndSetFMUstate")?;
-        let snap = Snapshot::new(SNAPSHOT_MAGIC, inst.model.clone(), inst.layer);
         // SAFETY: FMI contract.
-        unsafe { store_snapshot(state, snap) }
+        unsafe { get_state(inst, state) }?;
+        Ok(fmi2OK)
     })
 }
 
 /// fmi2SetFMUstate: restores model and layer state from a copy.
 pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     with::<M>(c, api::fmi2SetFMUstate, |inst| {
-        check_capability(inst.iface.info().capabilities.can_get_and_set_fmu_state, "canGetAndSetFMUstate")?;
-        // SAFETY: validated by `snapshot`.
-        let snap = unsafe { snapshot::<M>(state)? };
-        inst.model = snap.model.clone();
-        inst.layer = snap.layer;
+        // SAFETY: FMI contract.
+        unsafe { set_state(inst, state) }?;
         Ok(fmi2OK)
     })
 }
@@ -316,16 +300,10 @@ pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -
 /// fmi2FreeFMUstate: frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.
 pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with::<M>(c, api::fmi2FreeFMUstate, |_inst| {
-        // SAFETY: FMI contract; the copy was allocated by `store_snapshot`.
-        unsafe { free_state::<Snapshot<M>>(state, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUstate") }?;
+        // SAFETY: FMI contract.
+        unsafe { free_state_copy::<Instance<M>>(state) }?;
         Ok(fmi2OK)
     })
-}
-
-/// The serialized bytes of a copy (computed once).
-fn snapshot_bytes<'a, M: Model>(inst: &Instance<M>, snap: &'a mut Snapshot<M>) -> Result<&'a [u8], Failure> {
-    check_capability(inst.iface.info().capabilities.can_serialize_fmu_state, "canSerializeFMUstate")?;
-    snap.serialized(|snap| fmu_state::serialize(&inst.iface, &inst.guid, snap))
 }
 
 /// fmi2SerializedFMUstateSize.
@@ -335,9 +313,8 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
     size: *mut usize,
 ) -> fmi2Status {
     with::<M>(c, api::fmi2SerializedFMUstateSize, |inst| {
-        // SAFETY: validated by `snapshot` and `out`.
-        let (snap, size) = unsafe { (snapshot::<M>(state)?, out(size, "size")?) };
-        *size = snapshot_bytes(inst, snap)?.len();
+        // SAFETY: FMI contract.
+        unsafe { serialized_size(inst, state, size) }?;
         Ok(fmi2OK)
     })
 }
@@ -350,11 +327,8 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     size: usize,
 ) -> fmi2Status {
     with::<M>(c, api::fmi2SerializeFMUstate, |inst| {
-        // SAFETY: validated by `snapshot`.
-        let snap = unsafe { snapshot::<M>(state)? };
-        let bytes = snapshot_bytes(inst, snap)?;
-        // SAFETY: FMI contract: `size` writable bytes.
-        unsafe { write_serialized(bytes, buffer.cast::<u8>(), size) }?;
+        // SAFETY: FMI contract.
+        unsafe { serialize_state(inst, state, buffer.cast(), size) }?;
         Ok(fmi2OK)
     })
 }
@@ -367,15 +341,9 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with::<M>(c, api::fmi2DeSerializeFMUstate, |inst| {
-        check_capability(inst.iface.info().capabilities.can_serialize_fmu_state, "canSerializeFMUstate")?;
-        // SAFETY: FMI contract: `size` readable bytes.
-        let bytes = unsafe { slice(buffer.cast::<u8>(), size, "serializedState")? };
-        let (layer, payload) = fmu_state::parse(&inst.iface, &inst.guid, bytes)?;
-        let mut model = inst.model.clone();
-        model.restore_state(payload)?;
-        let snap = Snapshot::new(SNAPSHOT_MAGIC, model, layer).with_bytes(bytes.to_vec());
         // SAFETY: FMI contract.
-        unsafe { store_snapshot(state, snap) }
+        unsafe { deserialize_state(inst, buffer.cast(), size, state) }?;
+        Ok(fmi2OK)
     })
 }
 

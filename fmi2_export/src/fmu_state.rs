@@ -4,15 +4,15 @@
 //! the layer fields are the state (u8), the clock, the last step status (i32), the last
 //! successful time (f64) and the terminated flag (u8).
 
-use fmi_export_common::state_copy::StateCopy;
+use fmi_export_common::state_copy::{StateCopy, StateHost};
 use fmu_model::state_frame::{Clock, FrameId, FrameReader, FrameWriter};
 use fmu_model::{Interface, Model};
 
 use crate::ffi::fmi2Status;
-use crate::instance::{error, Failure, LayerState, Phase};
+use crate::instance::{error, Failure, Instance, LayerState, Phase};
 
 /// Marks live FMU state copies (`"FMI2STAT"`); cleared when freed.
-pub(crate) const SNAPSHOT_MAGIC: u64 = u64::from_be_bytes(*b"FMI2STAT");
+const SNAPSHOT_MAGIC: u64 = u64::from_be_bytes(*b"FMI2STAT");
 const FILE_MAGIC: &[u8; 8] = b"FMI2RSST";
 const FORMAT_VERSION: u16 = 1;
 /// The statuses a layer can record for the last fmi2DoStep.
@@ -20,6 +20,33 @@ const STEP_STATUSES: [fmi2Status; 3] = [crate::ffi::fmi2OK, crate::ffi::fmi2Disc
 
 /// An FMU state copy: the model (cloned) and the layer state.
 pub(crate) type Snapshot<M> = StateCopy<M, LayerState>;
+
+impl<M: Model> StateHost for Instance<M> {
+    type Model = M;
+    type Layer = LayerState;
+    const COPY_MAGIC: u64 = SNAPSHOT_MAGIC;
+    const STATE_NAME: &'static str = "FMUstate";
+
+    fn interface(&self) -> &Interface {
+        &self.iface
+    }
+    fn model(&self) -> &M {
+        &self.model
+    }
+    fn layer(&self) -> LayerState {
+        self.layer
+    }
+    fn restore(&mut self, model: M, layer: LayerState) {
+        self.model = model;
+        self.layer = layer;
+    }
+    fn serialize(&self, copy: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
+        serialize(&self.iface, &self.guid, copy)
+    }
+    fn parse<'a>(&self, bytes: &'a [u8]) -> Result<(LayerState, &'a [u8]), Failure> {
+        parse(&self.iface, &self.guid, bytes)
+    }
+}
 
 fn frame_id<'a>(iface: &'a Interface, guid: &'a str) -> FrameId<'a> {
     FrameId {

@@ -5,8 +5,8 @@ use std::ffi::{c_char, CString};
 use std::path::PathBuf;
 
 use fmu_model::call::{
-    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, output_derivatives,
-    set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
+    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, get_all,
+    output_derivatives, set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
 };
 use fmu_model::{
     Causality, Experiment, Interface, LogCategory, Model, StepError, VarType, Variability, Variable,
@@ -297,26 +297,18 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
-        for (vr, slot) in vrs.iter().zip(out) {
-            self.variable(*vr, VarType::Real)?;
-            *slot = self.model.get_real(*vr)?;
-        }
+        get_all(&self.iface, var_type_name, VarType::Real, vrs, out, |vr| self.model.get_real(vr))?;
         Ok(fmi2OK)
     }
 
     pub(crate) fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        for (vr, slot) in vrs.iter().zip(out) {
-            self.variable(*vr, VarType::Integer)?;
-            *slot = self.model.get_integer(*vr)?;
-        }
+        get_all(&self.iface, var_type_name, VarType::Integer, vrs, out, |vr| self.model.get_integer(vr))?;
         Ok(fmi2OK)
     }
 
     pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [fmi2Boolean]) -> CallResult {
-        for (vr, slot) in vrs.iter().zip(out) {
-            self.variable(*vr, VarType::Boolean)?;
-            *slot = if self.model.get_boolean(*vr)? { fmi2True } else { fmi2False };
-        }
+        let read = |vr| Ok(if self.model.get_boolean(vr)? { fmi2True } else { fmi2False });
+        get_all(&self.iface, var_type_name, VarType::Boolean, vrs, out, read)?;
         Ok(fmi2OK)
     }
 

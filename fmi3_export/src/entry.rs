@@ -11,17 +11,18 @@
 use std::path::PathBuf;
 use std::ptr;
 
-use fmu_model::call::{check_capability, contain_panic};
+use fmu_model::call::contain_panic;
 use fmu_model::{Interface, LogCategory, Model};
 
 use fmi_export_common::contain_unwind;
-use fmi_export_common::live::{free, free_state, into_pointer, live, live_state, store_state, LiveTag};
+use fmi_export_common::live::{free, into_pointer, live, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
-use fmi_export_common::state_copy::write_serialized;
+use fmi_export_common::state_copy::{
+    deserialize_state, free_state_copy, get_state, serialize_state, serialized_size, set_state,
+};
 use fmi_export_common::text::{c_str, c_str_list};
 
 use crate::ffi::*;
-use crate::fmu_state::{self, Snapshot, SNAPSHOT_MAGIC};
 use crate::instance::{
     api, error, Api, CallResult, Failure, Instance, LayerState, Logger, StepOutcome, INSTANCE_MAGIC,
 };
@@ -57,19 +58,6 @@ fn check_counts(n_vr: usize, n_values: usize) -> Result<(), Failure> {
         )));
     }
     Ok(())
-}
-
-/// The FMU state copy behind `s`, if it is a live copy of model `M`.
-unsafe fn snapshot<'a, M: Model>(s: fmi3FMUState) -> Result<&'a mut Snapshot<M>, Failure> {
-    // SAFETY: the importer passes a copy from this layer or NULL (FMI contract).
-    unsafe { live_state(s, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUState") }
-}
-
-/// Stores `snap` in `*slot`: a new allocation if `*slot` is NULL, else overwriting that copy.
-unsafe fn store_snapshot<M: Model>(slot: *mut fmi3FMUState, snap: Snapshot<M>) -> CallResult {
-    // SAFETY: FMI contract for `slot` and `*slot`.
-    unsafe { store_state(slot, snap, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUState") }?;
-    Ok(fmi3OK)
 }
 
 /// fmi3GetVersion: `"3.0"`.
@@ -512,21 +500,17 @@ pub unsafe fn fmi3SetClock<M: Model>(
 /// fmi3GetFMUState: a copy of model and layer state (new, or overwriting `*state`).
 pub unsafe fn fmi3GetFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     with::<M>(c, api::fmi3GetFMUState, |inst| {
-        check_capability(inst.iface.info().capabilities.can_get_and_set_fmu_state, "canGetAndSetFMUState")?;
-        let snap = Snapshot::new(SNAPSHOT_MAGIC, inst.model.clone(), inst.layer);
         // SAFETY: FMI contract.
-        unsafe { store_snapshot(state, snap) }
+        unsafe { get_state(inst, state) }?;
+        Ok(fmi3OK)
     })
 }
 
 /// fmi3SetFMUState: restores model and layer state from a copy.
 pub unsafe fn fmi3SetFMUState<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     with::<M>(c, api::fmi3SetFMUState, |inst| {
-        check_capability(inst.iface.info().capabilities.can_get_and_set_fmu_state, "canGetAndSetFMUState")?;
-        // SAFETY: validated by `snapshot`.
-        let snap = unsafe { snapshot::<M>(state)? };
-        inst.model = snap.model.clone();
-        inst.layer = snap.layer;
+        // SAFETY: FMI contract.
+        unsafe { set_state(inst, state) }?;
         Ok(fmi3OK)
     })
 }
@@ -534,16 +518,10 @@ pub unsafe fn fmi3SetFMUState<M: Model>(c: fmi3Instance, state: fmi3FMUState) ->
 /// fmi3FreeFMUState: frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.
 pub unsafe fn fmi3FreeFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     with::<M>(c, api::fmi3FreeFMUState, |_inst| {
-        // SAFETY: FMI contract; the copy was allocated by `store_snapshot`.
-        unsafe { free_state::<Snapshot<M>>(state, LiveTag::new::<M>(SNAPSHOT_MAGIC), "FMUState") }?;
+        // SAFETY: FMI contract.
+        unsafe { free_state_copy::<Instance<M>>(state) }?;
         Ok(fmi3OK)
     })
-}
-
-/// The serialized bytes of a copy (computed once).
-fn snapshot_bytes<'a, M: Model>(inst: &Instance<M>, snap: &'a mut Snapshot<M>) -> Result<&'a [u8], Failure> {
-    check_capability(inst.iface.info().capabilities.can_serialize_fmu_state, "canSerializeFMUState")?;
-    snap.serialized(|snap| fmu_state::serialize(&inst.iface, &inst.token, snap))
 }
 
 /// fmi3SerializedFMUStateSize.
@@ -553,9 +531,8 @@ pub unsafe fn fmi3SerializedFMUStateSize<M: Model>(
     size: *mut usize,
 ) -> fmi3Status {
     with::<M>(c, api::fmi3SerializedFMUStateSize, |inst| {
-        // SAFETY: validated by `snapshot` and `out`.
-        let (snap, size) = unsafe { (snapshot::<M>(state)?, out(size, "size")?) };
-        *size = snapshot_bytes(inst, snap)?.len();
+        // SAFETY: FMI contract.
+        unsafe { serialized_size(inst, state, size) }?;
         Ok(fmi3OK)
     })
 }
@@ -568,11 +545,8 @@ pub unsafe fn fmi3SerializeFMUState<M: Model>(
     size: usize,
 ) -> fmi3Status {
     with::<M>(c, api::fmi3SerializeFMUState, |inst| {
-        // SAFETY: validated by `snapshot`.
-        let snap = unsafe { snapshot::<M>(state)? };
-        let bytes = snapshot_bytes(inst, snap)?;
-        // SAFETY: FMI contract: `size` writable bytes.
-        unsafe { write_serialized(bytes, buffer, size) }?;
+        // SAFETY: FMI contract.
+        unsafe { serialize_state(inst, state, buffer.cast(), size) }?;
         Ok(fmi3OK)
     })
 }
@@ -585,15 +559,9 @@ pub unsafe fn fmi3DeserializeFMUState<M: Model>(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     with::<M>(c, api::fmi3DeserializeFMUState, |inst| {
-        check_capability(inst.iface.info().capabilities.can_serialize_fmu_state, "canSerializeFMUState")?;
-        // SAFETY: FMI contract: `size` readable bytes.
-        let bytes = unsafe { slice(buffer, size, "serializedState")? };
-        let (layer, payload) = fmu_state::parse(&inst.iface, &inst.token, bytes)?;
-        let mut model = inst.model.clone();
-        model.restore_state(payload)?;
-        let snap = Snapshot::new(SNAPSHOT_MAGIC, model, layer).with_bytes(bytes.to_vec());
         // SAFETY: FMI contract.
-        unsafe { store_snapshot(state, snap) }
+        unsafe { deserialize_state(inst, buffer.cast(), size, state) }?;
+        Ok(fmi3OK)
     })
 }
 

@@ -4,19 +4,46 @@
 //! 2.0 build's bytes are refused) and the instantiation token; the layer fields are the state
 //! (u8), the clock and the terminate request (u8).
 
-use fmi_export_common::state_copy::StateCopy;
+use fmi_export_common::state_copy::{StateCopy, StateHost};
 use fmu_model::state_frame::{Clock, FrameId, FrameReader, FrameWriter};
 use fmu_model::{Interface, Model};
 
-use crate::instance::{error, Failure, LayerState, Phase};
+use crate::instance::{error, Failure, Instance, LayerState, Phase};
 
 /// Marks live FMU state copies (`"FMI3STAT"`); cleared when freed.
-pub(crate) const SNAPSHOT_MAGIC: u64 = u64::from_be_bytes(*b"FMI3STAT");
+const SNAPSHOT_MAGIC: u64 = u64::from_be_bytes(*b"FMI3STAT");
 const FILE_MAGIC: &[u8; 8] = b"FMI3RSST";
 const FORMAT_VERSION: u16 = 1;
 
 /// An FMU state copy: the model (cloned) and the layer state.
 pub(crate) type Snapshot<M> = StateCopy<M, LayerState>;
+
+impl<M: Model> StateHost for Instance<M> {
+    type Model = M;
+    type Layer = LayerState;
+    const COPY_MAGIC: u64 = SNAPSHOT_MAGIC;
+    const STATE_NAME: &'static str = "FMUState";
+
+    fn interface(&self) -> &Interface {
+        &self.iface
+    }
+    fn model(&self) -> &M {
+        &self.model
+    }
+    fn layer(&self) -> LayerState {
+        self.layer
+    }
+    fn restore(&mut self, model: M, layer: LayerState) {
+        self.model = model;
+        self.layer = layer;
+    }
+    fn serialize(&self, copy: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
+        serialize(&self.iface, &self.token, copy)
+    }
+    fn parse<'a>(&self, bytes: &'a [u8]) -> Result<(LayerState, &'a [u8]), Failure> {
+        parse(&self.iface, &self.token, bytes)
+    }
+}
 
 fn frame_id<'a>(iface: &'a Interface, token: &'a str) -> FrameId<'a> {
     FrameId {

@@ -4,8 +4,8 @@
 use std::path::PathBuf;
 
 use fmu_model::call::{
-    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, output_derivatives,
-    set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
+    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, get_all,
+    output_derivatives, set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
 };
 use fmu_model::{Experiment, Interface, LogCategory, Model, StepError, VarType, Variable};
 
@@ -327,26 +327,20 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
-        for (vr, slot) in vrs.iter().zip(out) {
-            self.variable(*vr, VarType::Real)?;
-            *slot = if *vr == self.time_vr { self.layer.time } else { self.model.get_real(*vr)? };
-        }
+        // `time` is the layer's clock, not a model variable.
+        let read = |vr| if vr == self.time_vr { Ok(self.layer.time) } else { self.model.get_real(vr) };
+        get_all(&self.iface, var_type_name, VarType::Real, vrs, out, read)?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn get_int32(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        for (vr, slot) in vrs.iter().zip(out) {
-            self.variable(*vr, VarType::Integer)?;
-            *slot = self.model.get_integer(*vr)?;
-        }
+        get_all(&self.iface, var_type_name, VarType::Integer, vrs, out, |vr| self.model.get_integer(vr))?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [u8]) -> CallResult {
-        for (vr, slot) in vrs.iter().zip(out) {
-            self.variable(*vr, VarType::Boolean)?;
-            *slot = u8::from(self.model.get_boolean(*vr)?);
-        }
+        let read = |vr| Ok(u8::from(self.model.get_boolean(vr)?));
+        get_all(&self.iface, var_type_name, VarType::Boolean, vrs, out, read)?;
         Ok(fmi3OK)
     }
 

@@ -83,15 +83,6 @@ pub fn contain_panic<T>(body: impl FnOnce() -> Result<T, Failure>) -> Result<T, 
     }
 }
 
-/// Refuses a function the FMU declares it does not offer (`what` is the capability's name).
-pub fn check_capability(ok: bool, what: &str) -> Result<(), Failure> {
-    if ok {
-        Ok(())
-    } else {
-        Err(error(format!("not supported by this FMU ({what}=false)")))
-    }
-}
-
 /// Which log categories are switched on (`SetDebugLogging`).
 #[derive(Debug, Clone, Copy)]
 pub struct LogSwitches {
@@ -201,6 +192,23 @@ pub fn check_set(v: &Variable, allowed: bool, state_name: &str, value: Option<f6
     }
     if let Some(x) = value {
         v.check_value(x).map_err(error)?;
+    }
+    Ok(())
+}
+
+/// Reads the variables `vrs` of base type `t` into `out` with `read`, each checked against
+/// the table first (`type_name` names base types in messages).
+pub fn get_all<T>(
+    iface: &Interface,
+    type_name: fn(VarType) -> &'static str,
+    t: VarType,
+    vrs: &[u32],
+    out: &mut [T],
+    read: impl Fn(u32) -> Result<T, ModelError>,
+) -> Result<(), Failure> {
+    for (vr, slot) in vrs.iter().zip(out) {
+        typed_variable(iface, *vr, t, type_name)?;
+        *slot = read(*vr)?;
     }
     Ok(())
 }
