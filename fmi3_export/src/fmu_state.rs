@@ -24,18 +24,8 @@ impl<M: Model> StateHost for Instance<M> {
     const COPY_MAGIC: u64 = SNAPSHOT_MAGIC;
     const STATE_NAME: &'static str = "FMUState";
 
-    fn interface(&self) -> &Interface {
-        &self.iface
-    }
-    fn model(&self) -> &M {
-        &self.model
-    }
-    fn layer(&self) -> LayerState {
-        self.layer
-    }
-    fn restore(&mut self, model: M, layer: LayerState) {
-        self.model = model;
-        self.layer = layer;
+    fn parts(&mut self) -> (&Interface, &mut M, &mut LayerState) {
+        (&self.iface, &mut self.model, &mut self.layer)
     }
     fn serialize(&self, copy: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
         serialize(&self.iface, &self.token, copy)

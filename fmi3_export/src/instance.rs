@@ -251,11 +251,7 @@ impl Phase {
 }
 
 // SAFETY: `repr(C)` with the tag as first field.
-unsafe impl<M: Model> Tagged for Instance<M> {
-    fn tag_mut(&mut self) -> &mut LiveTag {
-        &mut self.tag
-    }
-}
+unsafe impl<M: Model> Tagged for Instance<M> {}
 
 impl<M: Model> Instance<M> {
     /// Logs through the importer's callback.
@@ -417,14 +413,8 @@ impl<M: Model> Instance<M> {
                 self.layer.time
             )));
         }
-        let end = checked_step_end(
-            &self.iface,
-            &self.layer.experiment,
-            &mut self.layer.first_step,
-            self.layer.time,
-            t,
-            h,
-        )?;
+        let (experiment, now) = (self.layer.experiment, self.layer.time);
+        let end = checked_step_end(&self.iface, &experiment, &mut self.layer.first_step, now, t, h)?;
         match self.model.do_step(t, h) {
             Ok(info) => {
                 for e in &info.events {

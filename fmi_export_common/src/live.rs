@@ -28,10 +28,7 @@ impl LiveTag {
 /// # Safety
 /// The type is `#[repr(C)]` and its first field is a [`LiveTag`], so that the tag can be read
 /// through a pointer before the type of the object behind it is known.
-pub unsafe trait Tagged {
-    /// The object's tag.
-    fn tag_mut(&mut self) -> &mut LiveTag;
-}
+pub unsafe trait Tagged {}
 
 /// Hands `object` to C: a pointer that [`live`] recognises until [`free`].
 pub fn into_pointer<T: Tagged>(object: T) -> *mut c_void {
@@ -81,9 +78,13 @@ pub unsafe fn live_state<'a, T: Tagged>(
 /// # Safety
 /// `object` came from [`into_pointer`] (found by [`live`]) and is not used afterwards.
 pub unsafe fn free<T: Tagged>(object: &mut T) {
-    object.tag_mut().magic = 0;
-    // SAFETY: allocated by `Box` in `into_pointer`; the caller gives up the reference.
-    drop(unsafe { Box::from_raw(object as *mut T) });
+    let p: *mut T = object;
+    // SAFETY: the tag is the first field (`Tagged`); the object was allocated by `Box` in
+    // `into_pointer`, and the caller gives up the reference.
+    unsafe {
+        (*p.cast::<LiveTag>()).magic = 0;
+        drop(Box::from_raw(p));
+    }
 }
 
 /// Stores the FMU state copy `value` in `*slot` (GetFMUState, DeserializeFMUState): a new

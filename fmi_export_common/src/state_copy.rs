@@ -47,11 +47,7 @@ impl<M: 'static, L> StateCopy<M, L> {
 }
 
 // SAFETY: `repr(C)` with the tag as first field.
-unsafe impl<M, L> Tagged for StateCopy<M, L> {
-    fn tag_mut(&mut self) -> &mut LiveTag {
-        &mut self.tag
-    }
-}
+unsafe impl<M, L> Tagged for StateCopy<M, L> {}
 
 /// Copies `bytes` into the importer's buffer of `size` bytes (SerializeFMUState), which must
 /// be the serialized size it was told.
@@ -80,14 +76,9 @@ pub trait StateHost {
     /// (FMI 2.0) or `FMUState` (FMI 3.0).
     const STATE_NAME: &'static str;
 
-    /// The model's interface, with its capabilities.
-    fn interface(&self) -> &Interface;
-    /// The model now.
-    fn model(&self) -> &Self::Model;
-    /// The layer state now.
-    fn layer(&self) -> Self::Layer;
-    /// Puts the instance back to a copied model and layer state.
-    fn restore(&mut self, model: Self::Model, layer: Self::Layer);
+    /// The model's interface (with its capabilities), the model and the layer state now: what
+    /// a copy is taken from and put back into.
+    fn parts(&mut self) -> (&Interface, &mut Self::Model, &mut Self::Layer);
     /// The serialized form of `copy`.
     fn serialize(&self, copy: &StateCopy<Self::Model, Self::Layer>) -> Result<Vec<u8>, Failure>;
     /// The layer state and the model's bytes in serialized `bytes`, if this build wrote them.
@@ -109,6 +100,14 @@ fn require<H: StateHost>(ok: bool, what: &str) -> Result<(), Failure> {
     }
 }
 
+fn can_get_and_set<H: StateHost>(host: &mut H) -> bool {
+    host.parts().0.info().capabilities.can_get_and_set_fmu_state
+}
+
+fn can_serialize<H: StateHost>(host: &mut H) -> bool {
+    host.parts().0.info().capabilities.can_serialize_fmu_state
+}
+
 /// The live copy behind `state`.
 unsafe fn copy_behind<'a, H: StateHost>(state: *mut c_void) -> Result<&'a mut CopyOf<H>, Failure> {
     // SAFETY: the importer passes a copy from this layer or NULL (FMI contract).
@@ -116,8 +115,8 @@ unsafe fn copy_behind<'a, H: StateHost>(state: *mut c_void) -> Result<&'a mut Co
 }
 
 /// The serialized bytes of a copy (written once).
-fn serialized<'a, H: StateHost>(host: &H, copy: &'a mut CopyOf<H>) -> Result<&'a [u8], Failure> {
-    require::<H>(host.interface().info().capabilities.can_serialize_fmu_state, "Serialize")?;
+fn serialized<'a, H: StateHost>(host: &mut H, copy: &'a mut CopyOf<H>) -> Result<&'a [u8], Failure> {
+    require::<H>(can_serialize(host), "Serialize")?;
     copy.serialized(|copy| host.serialize(copy))
 }
 
@@ -125,9 +124,10 @@ fn serialized<'a, H: StateHost>(host: &H, copy: &'a mut CopyOf<H>) -> Result<&'a
 ///
 /// # Safety
 /// `slot` and `*slot` as the standard's GetFMUState prescribes.
-pub unsafe fn get_state<H: StateHost>(host: &H, slot: *mut *mut c_void) -> Result<(), Failure> {
-    require::<H>(host.interface().info().capabilities.can_get_and_set_fmu_state, "GetAndSet")?;
-    let copy = StateCopy::new(H::COPY_MAGIC, host.model().clone(), host.layer());
+pub unsafe fn get_state<H: StateHost>(host: &mut H, slot: *mut *mut c_void) -> Result<(), Failure> {
+    require::<H>(can_get_and_set(host), "GetAndSet")?;
+    let (_, model, layer) = host.parts();
+    let copy = StateCopy::new(H::COPY_MAGIC, model.clone(), *layer);
     // SAFETY: FMI contract.
     unsafe { store_state(slot, copy, tag::<H>(), H::STATE_NAME) }
 }
@@ -137,10 +137,12 @@ pub unsafe fn get_state<H: StateHost>(host: &H, slot: *mut *mut c_void) -> Resul
 /// # Safety
 /// `state` as the standard's SetFMUState prescribes.
 pub unsafe fn set_state<H: StateHost>(host: &mut H, state: *mut c_void) -> Result<(), Failure> {
-    require::<H>(host.interface().info().capabilities.can_get_and_set_fmu_state, "GetAndSet")?;
+    require::<H>(can_get_and_set(host), "GetAndSet")?;
     // SAFETY: FMI contract.
     let copy = unsafe { copy_behind::<H>(state)? };
-    host.restore(copy.model.clone(), copy.layer);
+    let (_, model, layer) = host.parts();
+    *model = copy.model.clone();
+    *layer = copy.layer;
     Ok(())
 }
 
@@ -158,7 +160,7 @@ pub unsafe fn free_state_copy<H: StateHost>(slot: *mut *mut c_void) -> Result<()
 /// # Safety
 /// `state` and `size` as the standard's SerializedFMUStateSize prescribes.
 pub unsafe fn serialized_size<H: StateHost>(
-    host: &H,
+    host: &mut H,
     state: *mut c_void,
     size: *mut usize,
 ) -> Result<(), Failure> {
@@ -174,7 +176,7 @@ pub unsafe fn serialized_size<H: StateHost>(
 /// # Safety
 /// `state`, `buffer` and `size` as the standard's SerializeFMUState prescribes.
 pub unsafe fn serialize_state<H: StateHost>(
-    host: &H,
+    host: &mut H,
     state: *mut c_void,
     buffer: *mut u8,
     size: usize,
@@ -192,16 +194,16 @@ pub unsafe fn serialize_state<H: StateHost>(
 /// # Safety
 /// `buffer`, `size`, `slot` and `*slot` as the standard's DeserializeFMUState prescribes.
 pub unsafe fn deserialize_state<H: StateHost>(
-    host: &H,
+    host: &mut H,
     buffer: *const u8,
     size: usize,
     slot: *mut *mut c_void,
 ) -> Result<(), Failure> {
-    require::<H>(host.interface().info().capabilities.can_serialize_fmu_state, "Serialize")?;
+    require::<H>(can_serialize(host), "Serialize")?;
     // SAFETY: FMI contract: `size` readable bytes.
     let bytes = unsafe { slice(buffer, size, "serializedState")? };
     let (layer, payload) = host.parse(bytes)?;
-    let mut model = host.model().clone();
+    let mut model = host.parts().1.clone();
     model.restore_state(payload)?;
     let copy = StateCopy::new(H::COPY_MAGIC, model, layer).with_bytes(bytes.to_vec());
     // SAFETY: FMI contract.
