@@ -1,15 +1,16 @@
 //! One FMU instance: the FMI 3.0 Co-Simulation state machine, logging and the checked
 //! operations. Everything here is safe Rust; raw pointers are handled in `entry`.
 
-use std::any::TypeId;
-use std::ffi::CString;
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
-use fmu_model::{
-    Causality, Experiment, Initial, Interface, LogCategory, Model, ModelError, StepError, VarType,
-    Variability, Variable,
+use fmu_model::call::{
+    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, get_all,
+    output_derivatives, set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
 };
+use fmu_model::{Experiment, Interface, LogCategory, Model, StepError, VarType, Variable};
+
+use fmi_export_common::live::{LiveTag, Tagged};
+use fmi_export_common::text::c_text;
 
 use crate::ffi::*;
 
@@ -44,12 +45,8 @@ impl Phase {
     }
 }
 
-/// An FMI function: its name and the states it may be called in.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Api {
-    pub(crate) name: &'static str,
-    allowed: u8,
-}
+/// An FMI function: its name and the states (bits of [`Phase`]) it may be called in.
+pub(crate) type Api = Function;
 
 const INST: u8 = Phase::Instantiated as u8;
 const INIT: u8 = Phase::InitializationMode as u8;
@@ -67,7 +64,7 @@ macro_rules! apis {
         #[allow(non_upper_case_globals)]
         pub(crate) mod api {
             use super::*;
-            $(pub(crate) const $name: Api = Api { name: stringify!($name), allowed: $mask };)*
+            $(pub(crate) const $name: Api = Api::new(stringify!($name), $mask);)*
         }
     };
 }
@@ -145,64 +142,16 @@ apis! {
     fmi3ActivateModelPartition: ANY_BUT_FATAL;
 }
 
-impl Api {
-    fn allows(self, phase: Phase) -> bool {
-        self.allowed & phase as u8 != 0
-    }
-
-    /// The states this function may be called in, for messages.
-    fn allowed_names(self) -> String {
-        let names: Vec<&str> = Phase::ALL.iter().filter(|p| self.allows(**p)).map(|p| p.name()).collect();
-        if names.is_empty() {
-            "none".into()
-        } else {
-            names.join(", ")
-        }
-    }
-}
-
-/// Why a call failed: reported as fmi3Error, or fmi3Fatal when `fatal`.
-#[derive(Debug)]
-pub(crate) struct Failure {
-    pub(crate) fatal: bool,
-    pub(crate) message: String,
-}
-
-/// An fmi3Error failure.
-pub(crate) fn error(message: impl Into<String>) -> Failure {
-    Failure { fatal: false, message: message.into() }
-}
-
-impl From<ModelError> for Failure {
-    fn from(e: ModelError) -> Self {
-        Failure { fatal: e.category == LogCategory::Fatal, message: e.message }
-    }
-}
+pub(crate) use fmu_model::call::{error, Failure};
 
 /// Result of an instance operation: fmi3OK/Warning/Discard, or a failure.
 pub(crate) type CallResult = Result<fmi3Status, Failure>;
-
-/// Text of a panic payload.
-pub(crate) fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "non-string panic payload".into()
-    }
-}
-
-/// A C string for a message: interior NULs are shown as `\0`.
-pub(crate) fn c_text(s: &str) -> CString {
-    CString::new(s.replace('\0', "\\0")).unwrap_or_default()
-}
 
 /// The importer's logMessage callback with the per-category switches of fmi3SetDebugLogging.
 pub(crate) struct Logger {
     callback: Option<fmi3LogMessageCallback>,
     environment: fmi3InstanceEnvironment,
-    enabled: [bool; LogCategory::ALL.len()],
+    switches: LogSwitches,
 }
 
 impl Logger {
@@ -212,14 +161,11 @@ impl Logger {
         environment: fmi3InstanceEnvironment,
         logging_on: bool,
     ) -> Self {
-        let mut enabled = [logging_on; LogCategory::ALL.len()];
-        enabled[LogCategory::Error.index()] = true;
-        enabled[LogCategory::Fatal.index()] = true;
-        Self { callback, environment, enabled }
+        Self { callback, environment, switches: LogSwitches::new(logging_on) }
     }
 
     pub(crate) fn enabled(&self, category: LogCategory) -> bool {
-        self.callback.is_some() && self.enabled[category.index()]
+        self.callback.is_some() && self.switches.is_on(category)
     }
 
     /// Sends `message` if the category is on.
@@ -265,12 +211,11 @@ pub(crate) struct StepOutcome {
     pub(crate) last_successful_time: f64,
 }
 
-/// An FMU instance. `repr(C)` keeps `magic` and `type_id` at the start, so a foreign or freed
-/// instance pointer is recognised (best effort) before anything else is read.
+/// An FMU instance. `repr(C)` keeps the tag at the start, so a foreign or freed instance
+/// pointer is recognised (best effort) before anything else is read.
 #[repr(C)]
 pub(crate) struct Instance<M: Model> {
-    pub(crate) magic: u64,
-    pub(crate) type_id: TypeId,
+    pub(crate) tag: LiveTag,
     pub(crate) logger: Logger,
     /// The model's variables and the layer's `time`.
     pub(crate) iface: Interface,
@@ -293,27 +238,20 @@ pub(crate) fn var_type_name(t: VarType) -> &'static str {
     }
 }
 
-/// Whether FMI 3.0 allows fmi3Set{Type} on `v` in `phase` (section 2.4.7, causality/initial;
-/// the same rules as FMI 2.0 for the causalities this layer has).
-fn settable(v: &Variable, phase: Phase) -> bool {
-    let not_constant = v.variability != Variability::Constant;
-    let initial = v.effective_initial();
-    match phase {
-        Phase::Instantiated => {
-            not_constant
-                && (v.causality == Causality::Input
-                    || matches!(initial, Some(Initial::Exact | Initial::Approx)))
+impl Phase {
+    /// The causality rules of fmi3Set{Type} (section 2.4.7) in this state.
+    fn setting_phase(self) -> SettingPhase {
+        match self {
+            Phase::Instantiated => SettingPhase::Instantiated,
+            Phase::InitializationMode => SettingPhase::Initialization,
+            Phase::StepMode => SettingPhase::Stepping,
+            _ => SettingPhase::Closed,
         }
-        Phase::InitializationMode => {
-            not_constant && (v.causality == Causality::Input || initial == Some(Initial::Exact))
-        }
-        Phase::StepMode => {
-            v.causality == Causality::Input
-                || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
-        }
-        _ => false,
     }
 }
+
+// SAFETY: `repr(C)` with the tag as first field.
+unsafe impl<M: Model> Tagged for Instance<M> {}
 
 impl<M: Model> Instance<M> {
     /// Logs through the importer's callback.
@@ -331,18 +269,10 @@ impl<M: Model> Instance<M> {
                 &format!("{} (state {})", api.name, self.layer.phase.name()),
             );
         }
-        let result = if !api.allows(self.layer.phase) {
-            Err(error(format!(
-                "not allowed in state {} (allowed in: {})",
-                self.layer.phase.name(),
-                api.allowed_names()
-            )))
-        } else {
-            match catch_unwind(AssertUnwindSafe(|| body(self))) {
-                Ok(result) => result,
-                Err(payload) => Err(error(format!("panic in model code: {}", panic_message(&*payload)))),
-            }
-        };
+        let phase = self.layer.phase;
+        let states = Phase::ALL.map(|p| (p as u8, p.name()));
+        let result =
+            api.check_state((phase as u8, phase.name()), &states).and_then(|()| contain_panic(|| body(self)));
         match result {
             Ok(status) => status,
             Err(failure) => self.fail(api, failure),
@@ -363,16 +293,7 @@ impl<M: Model> Instance<M> {
 
     /// The variable `vr`, which must have base type `t`.
     pub(crate) fn variable(&self, vr: u32, t: VarType) -> Result<&Variable, Failure> {
-        let v = self.iface.variable(vr).ok_or_else(|| error(format!("unknown value reference {vr}")))?;
-        if v.var_type != t {
-            return Err(error(format!(
-                "value reference {vr} (\"{}\") is a {} variable, not {}",
-                v.name,
-                var_type_name(v.var_type),
-                var_type_name(t)
-            )));
-        }
-        Ok(v)
+        typed_variable(&self.iface, vr, t, var_type_name)
     }
 
     /// A value reference used with a type this FMU has no variables of (Float32, Int8, String, ...).
@@ -396,91 +317,49 @@ impl<M: Model> Instance<M> {
     fn check_set(&self, vr: u32, t: VarType, value: Option<f64>) -> Result<(), Failure> {
         let phase = self.layer.phase;
         let v = self.variable(vr, t)?;
-        if vr == self.time_vr || !settable(v, phase) {
-            return Err(error(format!(
-                "\"{}\" (causality {:?}, variability {:?}) cannot be set in state {}",
-                v.name,
-                v.causality,
-                v.variability,
-                phase.name()
-            )));
-        }
-        if let Some(x) = value {
-            v.check_value(x).map_err(error)?;
-        }
-        Ok(())
+        // `time` is the layer's: it advances only by fmi3DoStep.
+        let allowed = vr != self.time_vr && settable(v, phase.setting_phase());
+        check_set(v, allowed, phase.name(), value)
     }
 
     pub(crate) fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
-        for (vr, slot) in vrs.iter().zip(out) {
-            self.variable(*vr, VarType::Real)?;
-            *slot = if *vr == self.time_vr { self.layer.time } else { self.model.get_real(*vr)? };
-        }
+        // `time` is the layer's clock, not a model variable.
+        let read = |vr| if vr == self.time_vr { Ok(self.layer.time) } else { self.model.get_real(vr) };
+        get_all(&self.iface, var_type_name, VarType::Real, vrs, out, read)?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn get_int32(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        for (vr, slot) in vrs.iter().zip(out) {
-            self.variable(*vr, VarType::Integer)?;
-            *slot = self.model.get_integer(*vr)?;
-        }
+        get_all(&self.iface, var_type_name, VarType::Integer, vrs, out, |vr| self.model.get_integer(vr))?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [u8]) -> CallResult {
-        for (vr, slot) in vrs.iter().zip(out) {
-            self.variable(*vr, VarType::Boolean)?;
-            *slot = u8::from(self.model.get_boolean(*vr)?);
-        }
+        let read = |vr| Ok(u8::from(self.model.get_boolean(vr)?));
+        get_all(&self.iface, var_type_name, VarType::Boolean, vrs, out, read)?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        for (vr, x) in vrs.iter().zip(values) {
-            self.check_set(*vr, VarType::Real, Some(*x))?;
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            self.model.set_real(*vr, *x)?;
-        }
+        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Real, Some(x));
+        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_real(vr, x))?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        for (vr, x) in vrs.iter().zip(values) {
-            self.check_set(*vr, VarType::Integer, Some(f64::from(*x)))?;
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            self.model.set_integer(*vr, *x)?;
-        }
+        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Integer, Some(f64::from(x)));
+        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_integer(vr, x))?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[u8]) -> CallResult {
-        for vr in vrs {
-            self.check_set(*vr, VarType::Boolean, None)?;
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            self.model.set_boolean(*vr, *x != 0)?;
-        }
+        let check = |inst: &Self, vr, _| inst.check_set(vr, VarType::Boolean, None);
+        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_boolean(vr, x != 0))?;
         Ok(fmi3OK)
     }
 
     pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> CallResult {
-        if categories.is_empty() {
-            self.logger.enabled = [on; LogCategory::ALL.len()];
-            return Ok(fmi3OK);
-        }
-        let mut picked = Vec::with_capacity(categories.len());
-        for name in categories {
-            let name = name.ok_or_else(|| error("a category name is NULL or not UTF-8"))?;
-            picked.push(LogCategory::from_name(name).ok_or_else(|| {
-                let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
-                error(format!("unknown log category \"{name}\" (known: {})", known.join(", ")))
-            })?);
-        }
-        for c in picked {
-            self.logger.enabled[c.index()] = on;
-        }
+        self.logger.switches.switch(on, categories)?;
         Ok(fmi3OK)
     }
 
@@ -491,18 +370,7 @@ impl<M: Model> Instance<M> {
         start: f64,
         stop: Option<f64>,
     ) -> CallResult {
-        if !start.is_finite() {
-            return Err(error(format!("startTime {start} is not finite")));
-        }
-        if let Some(stop) = stop {
-            if stop.is_nan() || stop < start {
-                return Err(error(format!("stopTime {stop} is before startTime {start}")));
-            }
-        }
-        if tolerance.is_some_and(|t| t.is_nan() || t <= 0.0) {
-            return Err(error("tolerance must be > 0"));
-        }
-        let experiment = Experiment { start_time: start, stop_time: stop, tolerance };
+        let experiment = checked_experiment(tolerance, start, stop)?;
         self.model.enter_initialization(&experiment)?;
         self.layer.experiment = experiment;
         self.layer.time = start;
@@ -545,40 +413,8 @@ impl<M: Model> Instance<M> {
                 self.layer.time
             )));
         }
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(error(format!("communicationStepSize must be finite and > 0, got {h}")));
-        }
-        let now = self.layer.time;
-        let tol = (1e-6 * h).max(8.0 * f64::EPSILON * now.abs().max(1.0));
-        let offset = (t - now).abs();
-        if offset.is_nan() || offset > tol {
-            return Err(error(format!(
-                "currentCommunicationPoint {t} does not match the FMU time {now} (tolerance {tol:e})"
-            )));
-        }
-        if !self.iface.info().capabilities.can_handle_variable_communication_step_size {
-            match self.layer.first_step {
-                Some(h0) if (h - h0).abs() > 1e-9 * h0 => {
-                    return Err(error(format!(
-                        "communicationStepSize {h} differs from the first step {h0} \
-                         (canHandleVariableCommunicationStepSize=false)"
-                    )))
-                }
-                _ => self.layer.first_step = Some(h),
-            }
-        }
-        // One clock, as in the FMI 2.0 layer: the step ends at the importer's point plus h.
-        let end = t + h;
-        if end == t {
-            return Err(error(format!(
-                "communicationStepSize {h} does not advance the FMU time {t} in floating point"
-            )));
-        }
-        if let Some(stop) = self.layer.experiment.stop_time {
-            if end > stop + tol {
-                return Err(error(format!("step to {end} goes beyond stopTime {stop}")));
-            }
-        }
+        let (experiment, now) = (self.layer.experiment, self.layer.time);
+        let end = checked_step_end(&self.iface, &experiment, &mut self.layer.first_step, now, t, h)?;
         match self.model.do_step(t, h) {
             Ok(info) => {
                 for e in &info.events {
@@ -598,8 +434,7 @@ impl<M: Model> Instance<M> {
                 Ok(fmi3OK)
             }
             Err(StepError::Discard { message, last_successful_time }) => {
-                let reached =
-                    if last_successful_time.is_finite() { last_successful_time.clamp(t, end) } else { t };
+                let reached = discarded_at(last_successful_time, t, end);
                 self.layer.time = reached;
                 outcome.last_successful_time = reached;
                 self.log(
@@ -614,23 +449,8 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn get_output_derivatives(&self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
-        let max = self.iface.info().capabilities.max_output_derivative_order;
-        if max == 0 {
-            return Err(error("output derivatives are not supported (maxOutputDerivativeOrder=0)"));
-        }
-        for ((vr, order), slot) in vrs.iter().zip(orders).zip(out) {
-            let v = self.variable(*vr, VarType::Real)?;
-            if v.causality != Causality::Output {
-                return Err(error(format!("\"{}\" is not an output", v.name)));
-            }
-            if !(1..=max as i64).contains(&i64::from(*order)) {
-                return Err(error(format!(
-                    "derivative order {order} for \"{}\" is outside 1..={max} (maxOutputDerivativeOrder)",
-                    v.name
-                )));
-            }
-            *slot = self.model.get_real_output_derivative(*vr, *order as u32)?;
-        }
+        let read = |vr, order| self.model.get_real_output_derivative(vr, order);
+        output_derivatives(&self.iface, var_type_name, vrs, orders, out, read)?;
         Ok(fmi3OK)
     }
 }

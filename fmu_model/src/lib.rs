@@ -8,13 +8,17 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod call;
+pub mod fmu_files;
 mod info;
 mod interface;
 mod model;
 mod state;
+pub mod state_frame;
 mod table;
 pub mod units;
 mod variable;
+pub mod xml;
 
 pub use info::{Capabilities, DefaultExperiment, ModelInfo};
 pub use interface::{check_structured_name, Interface, TableError};
