@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{2d1cf46a-408e-8445-8534-278274a439d5}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{8b3efa8c-b7b4-83c6-bc3d-5d6e78457bc7}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MaglevBridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -197,7 +197,7 @@
     </ScalarVariable>
     <!-- Index 30 -->
     <ScalarVariable name="control.maxJerk" valueReference="29" description="Largest rate of change of a mass&apos;s acceleration under the predictive layer (the plan&apos;s safety wins)" causality="parameter" variability="fixed">
-      <Real unit="m/s3" min="0.001" max="1000000.0" start="20.0"/>
+      <Real unit="m/s3" min="0.001" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <!-- Index 31 -->
     <ScalarVariable name="track.irregularity" valueReference="30" description="Guide-rail irregularity from the FRA class-6 PSD applied" causality="parameter" variability="fixed">

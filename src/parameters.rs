@@ -256,7 +256,7 @@ impl Parameters {
                 max_acceleration: 0.5,
                 gap_band: 0.02,
                 preview_horizon: PREVIEW_HORIZON,
-                max_jerk: 20.0,
+                max_jerk: 40.0,
             },
             track: TrackParameters {
                 irregularity: false,

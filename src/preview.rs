@@ -2,23 +2,23 @@
 //! each mass is forecast over `control.previewHorizon` from the model's own state
 //! (`forecast`), and the accelerations the mass may take now, so that a motion of the smallest
 //! peak acceleration (at least a_max) keeps its gap in the band to the horizon, are found as an
-//! interval (`viability`). The corrector then takes the comfort-limited free acceleration, moved
-//! by at most `control.maxJerk` dt from the last one, and clamped to that interval: exactly
-//! rule 3 wherever rule 3 keeps the gap in the band ahead, the least deviation from it where
-//! it does not. A mass for which no plan exists up to the ceiling peak falls back to the
-//! reactive rule base for the step, and the step is counted.
+//! interval (`viability`). The plan's moves stay within the reach of the jerk bound
+//! `control.maxJerk` (`viability::Reach`) unless that needs more than 1.2 times the least peak
+//! of an unbounded plan. The corrector then takes the comfort-limited free acceleration, moved
+//! by at most `control.maxJerk` dt from the last one, and clamped to that interval (the
+//! interval wins: it is the gap's safety). A mass for which no plan exists up to the ceiling
+//! peak falls back to the reactive rule base for the step, and the step is counted.
 //!
 //! The band is shrunk ahead by the forecast's expected error: the unknown future of the ground
 //! motion makes the forecast drift like an unknown constant acceleration of the guideway, so the
 //! margin grows as tau^2 / 2 times `FORECAST_DRIFT`, from 4 % of the band (between knots) up to
 //! half the band (`margin`). The constants are the best of a sweep on the section 6.5 scenarios
-//! (drift 0.05 to 0.5 m/s^2, horizons 0.2 to 0.6 s, linear, held and damped ground
-//! extrapolation; BENCHMARKS.md section 8).
+//! (BENCHMARKS.md section 8).
 
 use crate::forecast::{GuidewayForecast, MovingLoad};
 use crate::parameters::LoadModel;
 use crate::simulation::Simulation;
-use crate::viability::{Corridor, ViabilityKernel};
+use crate::viability::{Corridor, Reach, ViabilityKernel, ANY_MOVE};
 
 /// Knots of a plan over the horizon.
 pub const PREVIEW_KNOTS: usize = 16;
@@ -27,6 +27,8 @@ const FORECAST_DRIFT: f64 = 0.25;
 /// The margin at every knot, a fraction of the band: the gap between knots and the first
 /// knot's forecast error.
 const MIN_MARGIN: f64 = 0.04;
+/// How much more than the least peak a plan within the jerk bound may need (above a_max).
+const JERK_PEAK_ALLOWANCE: f64 = 1.2;
 /// The highest peak acceleration a plan may use (m/s^2): beyond it the reactive law takes over.
 const CEILING: f64 = 50.0;
 
@@ -125,9 +127,27 @@ impl Simulation {
             };
             let s = &self.state.masses[k];
             let start = [s.displacement, s.velocity];
-            let plan = layer.kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING));
+            // First a plan within the jerk bound (its first move within max_jerk dt of the
+            // acceleration now, its later ones within max_jerk t); if that needs more than
+            // `JERK_PEAK_ALLOWANCE` times the least peak of any plan (above a_max), the gap's
+            // safety wins over the jerk bound.
+            let reach = Reach { now: s.acceleration, jerk: p.control.max_jerk, first: self.step };
+            let kernel = &mut layer.kernel;
+            let smooth = kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING), reach);
+            let plan = match smooth {
+                Some((peak, moves)) if peak <= a_max => Some(moves),
+                _ => match (smooth, kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING), ANY_MOVE))
+                {
+                    (Some((smooth_peak, moves)), Some((least, _)))
+                        if smooth_peak <= JERK_PEAK_ALLOWANCE * least =>
+                    {
+                        Some(moves)
+                    }
+                    (_, any) => any.map(|(_, moves)| moves),
+                },
+            };
             layer.plans[k] = match plan {
-                Some((_, (low, high))) => Plan::Moves(low, high),
+                Some((low, high)) => Plan::Moves(low, high),
                 None => Plan::Failed,
             };
         }

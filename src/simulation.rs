@@ -309,7 +309,7 @@ pub struct Simulation {
     work: Workspace,
     ahead: Option<StepAhead>,
     /// The internal step in use (s): `solver.timeStep`, or the automatic one when it is 0.
-    step: f64,
+    pub(crate) step: f64,
     /// The designed filters of the reported quantities.
     pub(crate) reporting: Reporting,
     /// The exact step of the beam's modes, or None for Newmark's rule.

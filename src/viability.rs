@@ -21,6 +21,35 @@
 /// The least peak is found to this relative resolution (about 0.2 %).
 const PEAK_RESOLUTION: f64 = 1.0 / 512.0;
 
+/// The accelerations a mass can reach over a plan: starting from `now`, changing by at most
+/// `jerk` per second, the first move taken `first` seconds from now. It bounds the moves of
+/// each knot to now +- jerk (first + j dt), a relaxation of the jerk bound (the acceleration
+/// may still jump between knots within it) that keeps a plan from counting on a braking it
+/// cannot reach in time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reach {
+    /// The acceleration now (m/s^2).
+    pub now: f64,
+    /// The largest rate of change of the acceleration (m/s^3).
+    pub jerk: f64,
+    /// When the first move is taken (s).
+    pub first: f64,
+}
+
+/// Every move: no jerk bound.
+pub const ANY_MOVE: Reach = Reach { now: 0.0, jerk: f64::INFINITY, first: 0.0 };
+
+impl Reach {
+    /// The moves of knot j (0 the first) within |a| <= peak: an empty interval when low > high.
+    fn window(&self, j: usize, knot: f64, peak: f64) -> (f64, f64) {
+        let change = self.jerk * (self.first + j as f64 * knot);
+        if change.is_infinite() {
+            return (-peak, peak);
+        }
+        ((self.now - change).max(-peak), (self.now + change).min(peak))
+    }
+}
+
 /// A point (y, v) of the phase plane: height (m) and rate (m/s).
 type Point = [f64; 2];
 
@@ -54,17 +83,22 @@ impl ViabilityKernel {
         self.knot
     }
 
-    /// The interval of accelerations a, |a| <= `peak`, that held over the first knot from
-    /// `start` = (y, v) reach a state from which the `tube` (knots 1..K) can be followed with
-    /// |a| <= `peak` and the rate at the last knot ends in `terminal_rates`; None if there is
-    /// none.
+    /// The interval of accelerations a, |a| <= `peak`, within `reach`, that held over the first
+    /// knot from `start` = (y, v) reach a state from which the `tube` (knots 1..K) can be
+    /// followed with |a| <= `peak` within `reach` and the rate at the last knot ends in
+    /// `terminal_rates`; None if there is none.
     pub fn first_moves(
         &mut self,
         start: Point,
         tube: &[Corridor],
         terminal_rates: (f64, f64),
         peak: f64,
+        reach: Reach,
     ) -> Option<(f64, f64)> {
+        let range = reach.window(0, self.knot, peak);
+        if range.0 > range.1 {
+            return None;
+        }
         let last = tube.last()?;
         let dt = self.knot;
         self.polygon.clear();
@@ -78,9 +112,24 @@ impl ViabilityKernel {
             [last.upper, r_hi],
             [last.lower, r_hi],
         ]);
-        let reach = [0.5 * peak * dt * dt, peak * dt];
-        for corridor in tube[..tube.len() - 1].iter().rev() {
-            minkowski_with_segment(&self.polygon, reach, &mut self.scratch);
+        let direction = [0.5 * dt * dt, dt];
+        for (j, corridor) in tube[..tube.len() - 1].iter().enumerate().rev() {
+            // The move over the knot after knot j + 1 (move j + 1): a in [low, high], a segment
+            // centred on c of half-width w; V - a d = (V - c d) (+) [-w d, w d].
+            let (low, high) = reach.window(j + 1, dt, peak);
+            if low > high {
+                return None;
+            }
+            let (centre, half) = (0.5 * (low + high), 0.5 * (high - low));
+            for p in self.polygon.iter_mut() {
+                p[0] -= centre * direction[0];
+                p[1] -= centre * direction[1];
+            }
+            minkowski_with_segment(
+                &self.polygon,
+                [half * direction[0], half * direction[1]],
+                &mut self.scratch,
+            );
             for p in self.scratch.iter_mut() {
                 p[0] -= p[1] * dt;
             }
@@ -93,20 +142,21 @@ impl ViabilityKernel {
         }
         // The state at knot 1 under a: (y + v dt + a dt^2 / 2, v + a dt) = base + a direction.
         let base = [start[0] + start[1] * dt, start[1]];
-        let direction = [0.5 * dt * dt, dt];
-        line_in_polygon(&self.polygon, base, direction, (-peak, peak))
+        line_in_polygon(&self.polygon, base, direction, range)
     }
 
-    /// Whether both extreme first moves, +-`peak`, are admissible, shown cheaply: each followed
-    /// by a saturated tracking of the tube's centre that stays in the tube and ends within the
-    /// rates. A sufficient condition only (false says nothing); when it holds, `first_moves`
-    /// would return exactly (-peak, peak), since the admissible moves form an interval.
+    /// Whether both extreme first moves within `reach` and +-`peak` are admissible, shown
+    /// cheaply: each followed by a tracking of the tube's centre, saturated to the reach, that
+    /// stays in the tube and ends within the rates. A sufficient condition only (false says
+    /// nothing); when it holds, `first_moves` would return exactly those extremes, since the
+    /// admissible moves form an interval.
     pub fn every_move_admissible(
         &self,
         start: Point,
         tube: &[Corridor],
         terminal_rates: (f64, f64),
         peak: f64,
+        reach: Reach,
     ) -> bool {
         let dt = self.knot;
         // Tracking at a quarter of the knots' Nyquist rate, critically damped.
@@ -124,26 +174,30 @@ impl ViabilityKernel {
                     Some(next) => (0.5 * (next.lower + next.upper) - centre) / dt,
                     None => 0.5 * (terminal_rates.0 + terminal_rates.1),
                 };
-                a = (-omega * omega * (y - centre) - 2.0 * omega * (v - centre_rate)).clamp(-peak, peak);
+                let (low, high) = reach.window(j + 1, dt, peak);
+                a = (-omega * omega * (y - centre) - 2.0 * omega * (v - centre_rate)).max(low).min(high);
             }
             v >= terminal_rates.0 && v <= terminal_rates.1
         };
-        follows(-peak) && follows(peak)
+        let (low, high) = reach.window(0, dt, peak);
+        low <= high && follows(low) && follows(high)
     }
 
     /// The smallest peak A in [`floor`, `ceiling`] (within a relative 2^-9 of the optimum)
-    /// whose first moves are not empty, with those moves; None if even `ceiling` has none.
+    /// whose first moves within `reach` are not empty, with those moves; None if even
+    /// `ceiling` has none.
     pub fn least_peak(
         &mut self,
         start: Point,
         tube: &[Corridor],
         terminal_rates: impl Fn(f64) -> (f64, f64),
         (floor, ceiling): (f64, f64),
+        reach: Reach,
     ) -> Option<(f64, (f64, f64))> {
-        if self.every_move_admissible(start, tube, terminal_rates(floor), floor) {
-            return Some((floor, (-floor, floor)));
+        if self.every_move_admissible(start, tube, terminal_rates(floor), floor, reach) {
+            return Some((floor, reach.window(0, self.knot, floor)));
         }
-        if let Some(moves) = self.first_moves(start, tube, terminal_rates(floor), floor) {
+        if let Some(moves) = self.first_moves(start, tube, terminal_rates(floor), floor, reach) {
             return Some((floor, moves));
         }
         // Doubling from the floor brackets the least peak (peaks of a few times a_max are the
@@ -152,7 +206,7 @@ impl ViabilityKernel {
         let mut peak = floor;
         while best.is_none() {
             peak = (2.0 * peak).min(ceiling);
-            match self.first_moves(start, tube, terminal_rates(peak), peak) {
+            match self.first_moves(start, tube, terminal_rates(peak), peak, reach) {
                 Some(moves) => best = Some((peak, moves)),
                 None if peak >= ceiling => return None,
                 None => low = peak,
@@ -163,7 +217,7 @@ impl ViabilityKernel {
         while high - low > PEAK_RESOLUTION {
             let middle = 0.5 * (low + high);
             let peak = libm::exp(middle);
-            match self.first_moves(start, tube, terminal_rates(peak), peak) {
+            match self.first_moves(start, tube, terminal_rates(peak), peak, reach) {
                 Some(moves) => {
                     best = (peak, moves);
                     high = middle;
@@ -351,7 +405,7 @@ mod tests {
     fn a_still_band_admits_every_gentle_move() {
         let mut kernel = ViabilityKernel::new(0.05, 8);
         let tube = band(&[0.0; 8], 0.02);
-        let (low, high) = kernel.first_moves([0.0, 0.0], &tube, (-1.0, 1.0), 0.5).unwrap();
+        let (low, high) = kernel.first_moves([0.0, 0.0], &tube, (-1.0, 1.0), 0.5, ANY_MOVE).unwrap();
         assert_eq!((low, high), (-0.5, 0.5));
     }
 
@@ -366,11 +420,13 @@ mod tests {
         let tube = band(&centres, 0.02);
         let mut kernel = ViabilityKernel::new(dt, tube.len());
         let (peak, (low, high)) =
-            kernel.least_peak([0.0, 0.0], &tube, |a| (-a * 0.2, a * 0.2), (0.01, 100.0)).unwrap();
+            kernel.least_peak([0.0, 0.0], &tube, |a| (-a * 0.2, a * 0.2), (0.01, 100.0), ANY_MOVE).unwrap();
         let full_throttle = 0.02 / (0.5 * (10.0 * dt) * (10.0 * dt));
         assert!(peak >= full_throttle * 0.999 && peak < 4.0 * full_throttle, "{peak} vs {full_throttle}");
         assert!(low <= high && high <= peak * (1.0 + 1e-9));
-        assert!(kernel.first_moves([0.0, 0.0], &tube, (-peak * 0.2, peak * 0.2), peak * 0.99).is_none());
+        assert!(kernel
+            .first_moves([0.0, 0.0], &tube, (-peak * 0.2, peak * 0.2), peak * 0.99, ANY_MOVE)
+            .is_none());
     }
 
     #[test]
@@ -397,7 +453,7 @@ mod tests {
             let tube = band(&centres, 0.004);
             let start = [0.002 * random(), 0.05 * random()];
             let peak = 1.0;
-            let moves = kernel.first_moves(start, &tube, (-0.05, 0.05), peak);
+            let moves = kernel.first_moves(start, &tube, (-0.05, 0.05), peak, ANY_MOVE);
             for i in 0..=16 {
                 let a0 = -peak + 2.0 * peak * i as f64 / 16.0;
                 let brute = brute_force(start, a0, &tube, (-0.05, 0.05), peak, dt);
@@ -442,12 +498,41 @@ mod tests {
             let tube = band(&centres, 0.015);
             let start = [0.005 * random(), 0.1 * random()];
             let rates = (-0.2, 0.2);
-            if kernel.every_move_admissible(start, &tube, rates, 0.5) {
+            if kernel.every_move_admissible(start, &tube, rates, 0.5, ANY_MOVE) {
                 certified += 1;
-                assert_eq!(kernel.first_moves(start, &tube, rates, 0.5), Some((-0.5, 0.5)), "case {case}");
+                assert_eq!(
+                    kernel.first_moves(start, &tube, rates, 0.5, ANY_MOVE),
+                    Some((-0.5, 0.5)),
+                    "case {case}"
+                );
             }
         }
         assert!(certified > 40, "{certified}");
+    }
+
+    #[test]
+    fn a_jerk_bound_keeps_the_moves_in_reach_and_costs_peak_when_braking_is_urgent() {
+        // The band steps up by 0.03 m: from rest with a = -0.5 m/s^2 now, a plan whose
+        // acceleration moves at 40 m/s^3 reaches y = -0.5 t^2 / 2 + 40 t^3 / 6 at best, 4.2 mm
+        // at 0.1 s and 16.9 mm at 0.15 s, against the 10 mm the band needs; a plan that may jump
+        // needs only A (0.1 s)^2 / 2 >= 10 mm and a stop.
+        let dt = 0.025;
+        let rates = |a: f64| (-a * 0.2, a * 0.2);
+        let reach = Reach { now: -0.5, jerk: 40.0, first: 0.0025 };
+        let step_at = |knot: usize| {
+            let mut centres = vec![0.0; knot - 1];
+            centres.extend(vec![0.03; 17 - knot]);
+            band(&centres, 0.02)
+        };
+        let mut kernel = ViabilityKernel::new(dt, 16);
+        let soon = step_at(4);
+        assert!(kernel.least_peak([0.0, 0.0], &soon, rates, (0.5, 100.0), ANY_MOVE).is_some());
+        assert!(kernel.least_peak([0.0, 0.0], &soon, rates, (0.5, 100.0), reach).is_none());
+        let later = step_at(6);
+        let free = kernel.least_peak([0.0, 0.0], &later, rates, (0.5, 100.0), ANY_MOVE).unwrap();
+        let (peak, (low, high)) = kernel.least_peak([0.0, 0.0], &later, rates, (0.5, 100.0), reach).unwrap();
+        assert!(low >= -0.5 - 0.1 - 1e-12 && high <= -0.5 + 0.1 + 1e-12, "{low} {high}");
+        assert!(peak > free.0, "{peak} against {}", free.0);
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //!
 //! Usage: `cargo run --release -p maglev_models --example constraint_study -- [options]`
 //! with `speed=218 c=1000 band=0.02 amax=0.5 rules=1 ground=tap017|pulse|still
-//! dt=0.005 comm=0.005 held=0 preview=0 jerk=20 guideway=FILE`. Prints a_v,max, the gap range, the peak jerk (largest
+//! dt=0.005 comm=0.005 held=0 preview=0 jerk=40 guideway=FILE`. Prints a_v,max, the gap range, the peak jerk (largest
 //! |a(t + dt) - a(t)| / dt of any mass on the grid in the crossing window) and the exceedances;
 //! `guideway=FILE` writes the guideway height under each mass, z_k = y_k - (h_k - h0), at every
 //! grid node of the crossing window (the input of `maglev_tools.lp_bound`).
@@ -27,7 +27,7 @@ fn main() {
     p.control.constraints = num("rules", "1") != 0.0;
     p.solver.time_step = num("dt", "0.005");
     p.control.preview_horizon = num("preview", "0");
-    p.control.max_jerk = num("jerk", "20");
+    p.control.max_jerk = num("jerk", "40");
     p.bridge.modes = num("modes", "16") as usize;
     let ground = get("ground", "tap017");
     let held = num("held", "0") != 0.0;
