@@ -255,65 +255,65 @@ pub(crate) fn correct_mass(
     let free_acceleration = s.acceleration + (-r1 * j22 + r2 * j12) / determinant;
     let free_error_acceleration = s.error_acceleration + (-r2 * j11 + r1 * j21) / determinant;
     let mut kinematics = mass;
-    let mut constrained = false;
     s.rule = Rule::Free;
     s.acceleration = free_acceleration;
     s.error_acceleration = free_error_acceleration;
-    if let Some(RuleInputs { limits, step, plan: Some(Plan::Moves(low, high)), max_jerk, .. }) = rules {
-        // The predictive layer: the comfort target, reached at no more than the jerk bound,
-        // inside the plan's admissible moves (which win over the jerk bound: they are the gap's
-        // safety).
-        let comfortable = limits.comfortable(free_acceleration);
-        let change = max_jerk * step;
-        let smooth = comfortable.max(start.acceleration - change).min(start.acceleration + change);
-        let chosen = smooth.max(low).min(high);
-        if chosen != free_acceleration {
-            constrained = true;
-            s.rule = Rule::of(chosen != comfortable, true, chosen.abs() > limits.max_acceleration);
-            s.acceleration = chosen;
-            apply_accelerations(s, kinematics, error, guideway, gap);
-            let lin = unit.linearise(s, kinematics.factors, error.factors);
-            s.error_acceleration -= lin.circuit_residual / lin.jacobian[1][1];
+    // The acceleration the rule base prescribes, if any, and whether the gap rule set it.
+    let prescribed = match rules {
+        Some(RuleInputs { limits, step, plan: Some(Plan::Moves(low, high)), max_jerk, .. }) => {
+            // The predictive layer: the comfort target, reached at no more than the jerk bound,
+            // inside the plan's admissible moves (which win over the jerk bound: they are the
+            // gap's safety).
+            let comfortable = limits.comfortable(free_acceleration);
+            let change = max_jerk * step;
+            let smooth = comfortable.max(start.acceleration - change).min(start.acceleration + change);
+            let chosen = smooth.max(low).min(high);
+            (chosen != free_acceleration).then_some((limits, chosen, chosen != comfortable))
         }
-    } else if let Some(RuleInputs { limits, step, beta, .. }) = rules {
-        let comfortable = limits.comfortable(free_acceleration);
-        let forecast = |k: &Kinematics| GapForecast {
-            gap0: gap + k.predictor.displacement - guideway.height,
-            gap_slope: k.factors.displacement,
-            rate0: k.predictor.velocity - guideway.rate,
-            rate_slope: k.factors.velocity,
-        };
-        let change = limits.jerk * step;
-        let ramp = |a: f64| a.max(start.acceleration - change).min(start.acceleration + change);
-        // In an episode (the step starts under rule 2 or 4) the acceleration returns to the
-        // comfort target at the rule's jerk.
-        let in_episode = matches!(start.rule, Rule::Gap | Rule::GapOverAcceleration);
-        let candidate = if in_episode { ramp(comfortable) } else { comfortable };
-        let newmark = forecast(&mass);
-        let end =
-            (newmark.gap0 + newmark.gap_slope * candidate, newmark.rate0 + newmark.rate_slope * candidate);
-        *gap_locked |= limits.violation_coming(end.0, end.1);
-        let mut chosen = candidate;
-        if *gap_locked {
-            // The stopping curve binds: constant acceleration over the step (see above).
-            kinematics = Kinematics::constant_acceleration(start.displacement, start.velocity, step);
-            let steady = forecast(&kinematics);
-            let (low, high) = limits.safe_accelerations(&steady);
-            // The step's mean acceleration under Newmark, as the displacement sees it.
-            let mean = (1.0 - 2.0 * beta) * start.acceleration + 2.0 * beta * candidate;
-            // The jerk bound yields only to the stopping curve.
-            chosen = ramp(mean.max(low).min(high)).max(low).min(high);
+        Some(RuleInputs { limits, step, beta, .. }) => {
+            let comfortable = limits.comfortable(free_acceleration);
+            let forecast = |k: &Kinematics| GapForecast {
+                gap0: gap + k.predictor.displacement - guideway.height,
+                gap_slope: k.factors.displacement,
+                rate0: k.predictor.velocity - guideway.rate,
+                rate_slope: k.factors.velocity,
+            };
+            let change = limits.jerk * step;
+            let ramp = |a: f64| a.max(start.acceleration - change).min(start.acceleration + change);
+            // In an episode (the step starts under rule 2 or 4) the acceleration returns to the
+            // comfort target at the rule's jerk.
+            let in_episode = matches!(start.rule, Rule::Gap | Rule::GapOverAcceleration);
+            let candidate = if in_episode { ramp(comfortable) } else { comfortable };
+            let newmark = forecast(&mass);
+            let end = (
+                newmark.gap0 + newmark.gap_slope * candidate,
+                newmark.rate0 + newmark.rate_slope * candidate,
+            );
+            *gap_locked |= limits.violation_coming(end.0, end.1);
+            let mut chosen = candidate;
+            if *gap_locked {
+                // The stopping curve binds: constant acceleration over the step (see above).
+                kinematics = Kinematics::constant_acceleration(start.displacement, start.velocity, step);
+                let steady = forecast(&kinematics);
+                let (low, high) = limits.safe_accelerations(&steady);
+                // The step's mean acceleration under Newmark, as the displacement sees it.
+                let mean = (1.0 - 2.0 * beta) * start.acceleration + 2.0 * beta * candidate;
+                // The jerk bound yields only to the stopping curve.
+                chosen = ramp(mean.max(low).min(high)).max(low).min(high);
+            }
+            let gap_rule = *gap_locked || chosen != comfortable;
+            (gap_rule || chosen != free_acceleration).then_some((limits, chosen, gap_rule))
         }
-        let gap_rule = *gap_locked || chosen != comfortable;
-        if gap_rule || chosen != free_acceleration {
-            constrained = true;
-            s.rule = Rule::of(gap_rule, true, chosen.abs() > limits.max_acceleration);
-            // Newton step of the circuit row alone with the acceleration prescribed.
-            s.acceleration = chosen;
-            apply_accelerations(s, kinematics, error, guideway, gap);
-            let lin = unit.linearise(s, kinematics.factors, error.factors);
-            s.error_acceleration -= lin.circuit_residual / lin.jacobian[1][1];
-        }
+        None => None,
+    };
+    let constrained = prescribed.is_some();
+    if let Some((limits, chosen, gap_rule)) = prescribed {
+        s.rule = Rule::of(gap_rule, true, chosen.abs() > limits.max_acceleration);
+        // Newton step of the circuit row alone with the acceleration prescribed.
+        s.acceleration = chosen;
+        apply_accelerations(s, kinematics, error, guideway, gap);
+        let lin = unit.linearise(s, kinematics.factors, error.factors);
+        s.error_acceleration -= lin.circuit_residual / lin.jacobian[1][1];
     }
     apply_accelerations(s, kinematics, error, guideway, gap);
     let lin = unit.linearise(s, kinematics.factors, error.factors);

@@ -16,7 +16,6 @@
 //! (BENCHMARKS.md section 8).
 
 use crate::forecast::{GuidewayForecast, MovingLoad};
-use crate::parameters::LoadModel;
 use crate::simulation::Simulation;
 use crate::viability::{Corridor, Reach, ViabilityKernel, ANY_MOVE};
 
@@ -91,10 +90,7 @@ impl Simulation {
         }
         for (load, (offset, s)) in layer.loads.iter_mut().zip(self.offsets.iter().zip(&self.state.masses)) {
             load.position = front - offset;
-            load.load = match p.train.load_model {
-                LoadModel::Maglev => self.unit.levitation_force(s) + self.unit.actuator_force(s),
-                LoadModel::MovingForce => self.unit.weight,
-            };
+            load.load = self.beam_load(s);
         }
         let ground = &self.state.ground;
         let profile = &self.profile;

@@ -978,7 +978,7 @@ impl Simulation {
 
     /// Force G_k + f_k of a mass on the beam, the moving load of eq. (3) (N); the constant weight
     /// for a moving force.
-    fn beam_load(&self, s: &MassState) -> f64 {
+    pub(crate) fn beam_load(&self, s: &MassState) -> f64 {
         match self.parameters.train.load_model {
             LoadModel::Maglev => self.unit.levitation_force(s) + self.unit.actuator_force(s),
             LoadModel::MovingForce => self.unit.weight,
