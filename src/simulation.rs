@@ -355,7 +355,12 @@ impl Simulation {
             qdd: vec![0.0; n],
             masses: vec![MassState::default(); k],
             ground: TowerMotion::new(lag, start),
-            maxima: CrossingMaxima::default(),
+            // Before the crossing window the gap extremes are the nominal gap, not 0.
+            maxima: CrossingMaxima {
+                min_gap: unit.nominal_gap,
+                max_gap: unit.nominal_gap,
+                ..Default::default()
+            },
             report: StepReport::default(),
             exceedances: vec![0; k],
             filters: FilterState::new(k),

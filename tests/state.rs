@@ -157,3 +157,16 @@ fn a_snapshot_with_a_non_finite_number_is_refused() {
     }
     assert!(Simulation::restore(good).is_ok());
 }
+
+#[test]
+fn before_the_crossing_the_gap_extremes_are_the_nominal_gap() {
+    let p = Parameters::mg1();
+    let mut sim = Simulation::new(p.clone()).unwrap();
+    let still = LinearInput::default();
+    let m = &sim.state().maxima;
+    assert_eq!((m.min_gap, m.max_gap), (p.vehicle.nominal_gap, p.vehicle.nominal_gap));
+    // The first sample of the window replaces them.
+    sim.advance_to(p.crossing_window().0 + 0.1, still, still).unwrap();
+    let m = &sim.state().maxima;
+    assert!(m.started && m.min_gap < m.max_gap, "{} {}", m.min_gap, m.max_gap);
+}
