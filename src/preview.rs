@@ -49,6 +49,8 @@ pub(crate) struct PreviewLayer {
     kernel: ViabilityKernel,
     loads: Vec<MovingLoad>,
     tube: Vec<Corridor>,
+    /// The half-band left at each knot (m): fixed by the band and the knots, so made once.
+    half_bands: Vec<f64>,
     /// This step's plan of each mass.
     pub plans: Vec<Plan>,
 }
@@ -58,7 +60,9 @@ impl PreviewLayer {
     pub fn new(sim: &Simulation, horizon: f64) -> Self {
         let knot = horizon / PREVIEW_KNOTS as f64;
         let k = sim.offsets.len();
+        let band = sim.parameters.control.gap_band;
         PreviewLayer {
+            half_bands: (1..=PREVIEW_KNOTS).map(|j| band - margin(band, j as f64 * knot)).collect(),
             forecast: GuidewayForecast::new(&sim.beam, knot, PREVIEW_KNOTS, k),
             kernel: ViabilityKernel::new(knot, PREVIEW_KNOTS),
             loads: vec![MovingLoad { position: 0.0, load: 0.0 }; k],
@@ -102,17 +106,17 @@ impl Simulation {
             |ahead| ground.separation_forecast(t, ahead),
             |x| profile.at(x),
         );
-        let (band, a_max) = (p.control.gap_band, p.control.max_acceleration);
-        let knot = layer.forecast.knot();
-        let final_half = band - margin(band, horizon);
+        let a_max = p.control.max_acceleration;
+        let final_half = layer.half_bands[PREVIEW_KNOTS - 1];
         for k in 0..self.offsets.len() {
             let x = layer.loads[k].position;
             if !planned(x) {
                 layer.plans[k] = Plan::Reactive;
                 continue;
             }
-            for (j, (corridor, &z)) in layer.tube.iter_mut().zip(layer.forecast.heights(k)).enumerate() {
-                let half = band - margin(band, (j + 1) as f64 * knot);
+            for ((corridor, &z), &half) in
+                layer.tube.iter_mut().zip(layer.forecast.heights(k)).zip(&layer.half_bands)
+            {
                 *corridor = Corridor { lower: z - half, upper: z + half };
             }
             let final_rate = layer.forecast.final_rate(k);
