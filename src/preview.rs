@@ -6,7 +6,10 @@
 //! `control.maxJerk` (`viability::Reach`) unless that needs more than 1.2 times the least peak
 //! of an unbounded plan. The corrector then takes the comfort-limited free acceleration, moved
 //! by at most `control.maxJerk` dt from the last one, and clamped to that interval (the
-//! interval wins: it is the gap's safety). A mass for which no plan exists up to the ceiling
+//! interval wins: it is the gap's safety). Where a new forecast moves the plan's moves out of
+//! the jerk bound's reach, the margins against forecast error yield for the step: the interval
+//! becomes what the bound reaches of the moves that keep the band less `BAND_MARGIN` at the
+//! same peak (or the nearest of them). A mass for which no plan exists up to the ceiling
 //! peak falls back to the reactive rule base for the step, and the step is counted.
 //!
 //! The band is shrunk ahead by the forecast's expected error: the unknown future of the ground
@@ -28,6 +31,9 @@ const FORECAST_DRIFT: f64 = 0.25;
 const MIN_MARGIN: f64 = 0.04;
 /// How much more than the least peak a plan within the jerk bound may need (above a_max).
 const JERK_PEAK_ALLOWANCE: f64 = 1.2;
+/// The margin of the band, a fraction of it, that the jerk bound may not take (the gap between
+/// knots): where the plan's moves are out of the bound's reach, only this one is kept.
+const BAND_MARGIN: f64 = 0.02;
 /// The highest peak acceleration a plan may use (m/s^2): beyond it the reactive law takes over.
 const CEILING: f64 = 50.0;
 
@@ -51,6 +57,9 @@ pub(crate) struct PreviewLayer {
     tube: Vec<Corridor>,
     /// The half-band left at each knot (m): fixed by the band and the knots, so made once.
     half_bands: Vec<f64>,
+    /// Where each mass's two least-peak searches (within the jerk reach, any moves) ended last
+    /// step: where they start (their results do not depend on it).
+    hints: Vec<[Option<u32>; 2]>,
     /// This step's plan of each mass.
     pub plans: Vec<Plan>,
 }
@@ -67,6 +76,7 @@ impl PreviewLayer {
             kernel: ViabilityKernel::new(knot, PREVIEW_KNOTS),
             loads: vec![MovingLoad { position: 0.0, load: 0.0 }; k],
             tube: vec![Corridor::default(); PREVIEW_KNOTS],
+            hints: vec![[None; 2]; k],
             plans: vec![Plan::Reactive; k],
         }
     }
@@ -106,7 +116,7 @@ impl Simulation {
             |ahead| ground.separation_forecast(t, ahead),
             |x| profile.at(x),
         );
-        let a_max = p.control.max_acceleration;
+        let (a_max, band) = (p.control.max_acceleration, p.control.gap_band);
         let final_half = layer.half_bands[PREVIEW_KNOTS - 1];
         for k in 0..self.offsets.len() {
             let x = layer.loads[k].position;
@@ -128,27 +138,47 @@ impl Simulation {
             let s = &self.state.masses[k];
             let start = [s.displacement, s.velocity];
             // First a plan within the jerk bound (its first move within max_jerk dt of the
-            // acceleration now, its later ones within max_jerk t); if that needs more than
-            // `JERK_PEAK_ALLOWANCE` times the least peak of any plan (above a_max), the gap's
-            // safety wins over the jerk bound.
+            // acceleration now, its later ones within max_jerk t); if a plan of any moves needs
+            // less than its peak over `JERK_PEAK_ALLOWANCE` (above a_max), the gap's safety wins
+            // over the jerk bound and that plan of the least peak is taken.
             let reach = Reach { now: s.acceleration, jerk: p.control.max_jerk, first: self.step };
             let kernel = &mut layer.kernel;
-            let smooth = kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING), reach);
-            let plan = match smooth {
-                Some((peak, moves)) if peak <= a_max => Some(moves),
-                _ => match (smooth, kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING), ANY_MOVE))
-                {
-                    (Some((smooth_peak, moves)), Some((least, _)))
-                        if smooth_peak <= JERK_PEAK_ALLOWANCE * least =>
-                    {
-                        Some(moves)
-                    }
-                    (_, any) => any.map(|(_, moves)| moves),
-                },
+            let [smooth_hint, any_hint] = &mut layer.hints[k];
+            let smooth = kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING), reach, smooth_hint);
+            let cheaper = |kernel: &mut ViabilityKernel, peak: f64| {
+                let below = peak / JERK_PEAK_ALLOWANCE;
+                below > a_max
+                    && kernel.first_moves(start, &layer.tube, rates(below), below, ANY_MOVE).is_some()
             };
-            layer.plans[k] = match plan {
-                Some((low, high)) => Plan::Moves(low, high),
-                None => Plan::Failed,
+            let plan = match smooth {
+                Some((peak, moves)) if peak <= a_max || !cheaper(kernel, peak) => Some((peak, moves)),
+                _ => kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING), ANY_MOVE, any_hint),
+            };
+            let Some((peak, (low, high))) = plan else {
+                layer.plans[k] = Plan::Failed;
+                continue;
+            };
+            let change = reach.jerk * self.step;
+            let (near_low, near_high) = (reach.now - change, reach.now + change);
+            if high >= near_low && low <= near_high {
+                layer.plans[k] = Plan::Moves(low, high);
+                continue;
+            }
+            // The plan's moves are out of the jerk bound's reach (a new forecast moved them): the
+            // margins against forecast error may yield for the step, the band itself may not.
+            // The moves that keep the band less `BAND_MARGIN` at the plan's peak contain the
+            // plan's; the jerk bound takes what it reaches of them, or their nearest move.
+            let half = band * (1.0 - BAND_MARGIN);
+            for (corridor, &z) in layer.tube.iter_mut().zip(layer.forecast.heights(k)) {
+                *corridor = Corridor { lower: z - half, upper: z + half };
+            }
+            let spare = (peak * half).sqrt();
+            let band_rates = (final_rate - spare, final_rate + spare);
+            layer.plans[k] = match kernel.first_moves(start, &layer.tube, band_rates, peak, ANY_MOVE) {
+                Some((wide_low, wide_high)) => {
+                    Plan::Moves(near_low.clamp(wide_low, wide_high), near_high.clamp(wide_low, wide_high))
+                }
+                None => Plan::Moves(low, high),
             };
         }
         self.preview = Some(layer);

@@ -183,9 +183,11 @@ impl ViabilityKernel {
         low <= high && follows(low) && follows(high)
     }
 
-    /// The smallest peak A in [`floor`, `ceiling`] (within a relative 2^-9 of the optimum)
-    /// whose first moves within `reach` are not empty, with those moves; None if even
-    /// `ceiling` has none.
+    /// The smallest peak A in [`floor`, `ceiling`] on the grid A_i = floor e^(i / 512) (within
+    /// a relative 2^-9 of the optimum) whose first moves within `reach` are not empty, with those
+    /// moves; None if even `ceiling` has none. `hint` is where the search starts (the index
+    /// found last time, for a plan like the last one) and gets the index found: the result does
+    /// not depend on it, as feasibility grows with the peak and the grid is fixed.
     pub fn least_peak(
         &mut self,
         start: Point,
@@ -193,39 +195,70 @@ impl ViabilityKernel {
         terminal_rates: impl Fn(f64) -> (f64, f64),
         (floor, ceiling): (f64, f64),
         reach: Reach,
+        hint: &mut Option<u32>,
     ) -> Option<(f64, (f64, f64))> {
         if self.every_move_admissible(start, tube, terminal_rates(floor), floor, reach) {
+            *hint = Some(0);
             return Some((floor, reach.window(0, self.knot, floor)));
         }
-        if let Some(moves) = self.first_moves(start, tube, terminal_rates(floor), floor, reach) {
+        let last = libm::ceil(libm::log(ceiling / floor) / PEAK_RESOLUTION).max(0.0) as u32;
+        let peak = |i: u32| if i >= last { ceiling } else { floor * libm::exp(i as f64 * PEAK_RESOLUTION) };
+        let moves_at = |kernel: &mut Self, i: u32| {
+            let a = peak(i);
+            kernel.first_moves(start, tube, terminal_rates(a), a, reach)
+        };
+        if let Some(moves) = moves_at(self, 0) {
+            *hint = Some(0);
             return Some((floor, moves));
         }
-        // Doubling from the floor brackets the least peak (peaks of a few times a_max are the
-        // usual case), then bisection on its logarithm: feasibility grows with the peak.
-        let (mut low, mut best) = (floor, None);
-        let mut peak = floor;
-        while best.is_none() {
-            peak = (2.0 * peak).min(ceiling);
-            match self.first_moves(start, tube, terminal_rates(peak), peak, reach) {
-                Some(moves) => best = Some((peak, moves)),
-                None if peak >= ceiling => return None,
-                None => low = peak,
+        // Index 0 fails. Gallop from the hint (without one, from a doubling of the floor: peaks
+        // of a few times a_max are the usual case) to an index that fails and one that does not,
+        // then bisect between them.
+        let first = hint.unwrap_or(355).clamp(1, last.max(1));
+        let (mut low, mut high, mut best);
+        match moves_at(self, first) {
+            Some(moves) => {
+                (low, high, best) = (0, first, moves);
+                let mut stride = 1;
+                while high - low > 1 {
+                    let probe = high.saturating_sub(stride).max(low + 1);
+                    match moves_at(self, probe) {
+                        Some(moves) => (high, best) = (probe, moves),
+                        None => {
+                            low = probe;
+                            break;
+                        }
+                    }
+                    stride *= 2;
+                }
+            }
+            None => {
+                low = first;
+                let mut stride = 1;
+                loop {
+                    if low >= last {
+                        *hint = Some(last);
+                        return None;
+                    }
+                    let probe = (low + stride).min(last);
+                    if let Some(moves) = moves_at(self, probe) {
+                        (high, best) = (probe, moves);
+                        break;
+                    }
+                    low = probe;
+                    stride *= 2;
+                }
             }
         }
-        let mut best = best?;
-        let (mut low, mut high) = (libm::log(low), libm::log(best.0));
-        while high - low > PEAK_RESOLUTION {
-            let middle = 0.5 * (low + high);
-            let peak = libm::exp(middle);
-            match self.first_moves(start, tube, terminal_rates(peak), peak, reach) {
-                Some(moves) => {
-                    best = (peak, moves);
-                    high = middle;
-                }
+        while high - low > 1 {
+            let middle = low + (high - low) / 2;
+            match moves_at(self, middle) {
+                Some(moves) => (high, best) = (middle, moves),
                 None => low = middle,
             }
         }
-        Some(best)
+        *hint = Some(high);
+        Some((peak(high), best))
     }
 }
 
@@ -419,8 +452,9 @@ mod tests {
         centres.extend([0.04; 4]);
         let tube = band(&centres, 0.02);
         let mut kernel = ViabilityKernel::new(dt, tube.len());
-        let (peak, (low, high)) =
-            kernel.least_peak([0.0, 0.0], &tube, |a| (-a * 0.2, a * 0.2), (0.01, 100.0), ANY_MOVE).unwrap();
+        let (peak, (low, high)) = kernel
+            .least_peak([0.0, 0.0], &tube, |a| (-a * 0.2, a * 0.2), (0.01, 100.0), ANY_MOVE, &mut None)
+            .unwrap();
         let full_throttle = 0.02 / (0.5 * (10.0 * dt) * (10.0 * dt));
         assert!(peak >= full_throttle * 0.999 && peak < 4.0 * full_throttle, "{peak} vs {full_throttle}");
         assert!(low <= high && high <= peak * (1.0 + 1e-9));
@@ -526,13 +560,40 @@ mod tests {
         };
         let mut kernel = ViabilityKernel::new(dt, 16);
         let soon = step_at(4);
-        assert!(kernel.least_peak([0.0, 0.0], &soon, rates, (0.5, 100.0), ANY_MOVE).is_some());
-        assert!(kernel.least_peak([0.0, 0.0], &soon, rates, (0.5, 100.0), reach).is_none());
+        assert!(kernel.least_peak([0.0, 0.0], &soon, rates, (0.5, 100.0), ANY_MOVE, &mut None).is_some());
+        assert!(kernel.least_peak([0.0, 0.0], &soon, rates, (0.5, 100.0), reach, &mut None).is_none());
         let later = step_at(6);
-        let free = kernel.least_peak([0.0, 0.0], &later, rates, (0.5, 100.0), ANY_MOVE).unwrap();
-        let (peak, (low, high)) = kernel.least_peak([0.0, 0.0], &later, rates, (0.5, 100.0), reach).unwrap();
+        let free = kernel.least_peak([0.0, 0.0], &later, rates, (0.5, 100.0), ANY_MOVE, &mut None).unwrap();
+        let (peak, (low, high)) =
+            kernel.least_peak([0.0, 0.0], &later, rates, (0.5, 100.0), reach, &mut None).unwrap();
         assert!(low >= -0.5 - 0.1 - 1e-12 && high <= -0.5 + 0.1 + 1e-12, "{low} {high}");
         assert!(peak > free.0, "{peak} against {}", free.0);
+    }
+
+    #[test]
+    fn the_least_peak_is_the_first_feasible_grid_peak_wherever_the_search_starts() {
+        // A band that steps up by 0.03 m at knot 6, from rest: a least peak well above the
+        // floor. Every hint (none, at the floor, near the answer, beyond the ceiling) gives the
+        // same index, the first grid peak whose first moves are not empty.
+        let dt = 0.025;
+        let mut centres = vec![0.0; 5];
+        centres.extend(vec![0.03; 11]);
+        let tube = band(&centres, 0.02);
+        let rates = |a: f64| (-a * 0.2, a * 0.2);
+        let mut kernel = ViabilityKernel::new(dt, 16);
+        let mut found = Vec::new();
+        for start in [None, Some(0), Some(1), Some(300), Some(400), Some(10_000)] {
+            let mut hint = start;
+            let (peak, moves) =
+                kernel.least_peak([0.0, 0.0], &tube, rates, (0.5, 100.0), ANY_MOVE, &mut hint).unwrap();
+            found.push((peak, moves, hint));
+        }
+        assert!(found.windows(2).all(|w| w[0] == w[1]), "{found:?}");
+        let (peak, _, index) = found[0];
+        let index = index.unwrap();
+        assert!(index > 0 && peak == 0.5 * libm::exp(index as f64 / 512.0));
+        let below = 0.5 * libm::exp((index - 1) as f64 / 512.0);
+        assert!(kernel.first_moves([0.0, 0.0], &tube, rates(below), below, ANY_MOVE).is_none());
     }
 
     #[test]

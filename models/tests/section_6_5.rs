@@ -111,11 +111,11 @@ fn the_paper_band_is_held_and_every_mass_returns_to_rule_1() {
 }
 
 #[test]
-fn the_predictive_layer_keeps_the_jerk_near_its_bound() {
-    // The largest |a(t + 5 ms) - a(t)| / 5 ms of any mass in the crossing window. The layer
-    // holds control.maxJerk (40 m/s^3) except where a new forecast moves the admissible moves
-    // out of its reach and the gap's safety wins: 51.1 m/s^3 on this row today, the bound below
-    // records that figure (the issue asks for 50), against 493 m/s^3 for the reactive rule base.
+fn the_predictive_layer_holds_its_jerk_bound() {
+    // The largest |a(t + 5 ms) - a(t)| / 5 ms of any mass in the crossing window (the issue
+    // asks for 50 m/s^3; the reactive rule base gives 493). Where a new forecast moves the
+    // plan's moves out of the bound's reach, the margins of the band yield for the step and the
+    // bound holds; before that rule the row gave 51.1 m/s^3.
     let r = record();
     let p = demo(0.02, PREDICTIVE);
     let (sim, history) = run(&p, &r);
@@ -132,7 +132,7 @@ fn the_predictive_layer_keeps_the_jerk_near_its_bound() {
         }
     }
     println!("predictive, dh = 0.02 m: peak jerk {jerk:.1} m/s^3 (control.maxJerk {})", p.control.max_jerk);
-    assert!(jerk >= p.control.max_jerk * 0.9 && jerk < 55.0, "{jerk}");
+    assert!(jerk >= p.control.max_jerk * 0.9 && jerk <= p.control.max_jerk * (1.0 + 1e-6), "{jerk}");
 }
 
 #[test]
