@@ -126,6 +126,9 @@ pub struct GroundParameters {
     pub wave_speed: f64,
     /// Whether the right tower moves as the left one delayed by L / c.
     pub right_from_lag: bool,
+    /// Whether an input given without its derivative continues over the step at the rate of its
+    /// last two values (a first-order hold) instead of being held; read by the FMU models.
+    pub extrapolate_held_inputs: bool,
 }
 
 /// Newmark time stepping with the incremental-iterative procedure (section 5).
@@ -267,7 +270,11 @@ impl Parameters {
                 min_wavelength: 1.0,
                 max_wavelength: 100.0,
             },
-            ground: GroundParameters { wave_speed: 1000.0, right_from_lag: true },
+            ground: GroundParameters {
+                wave_speed: 1000.0,
+                right_from_lag: true,
+                extrapolate_held_inputs: false,
+            },
             solver: SolverParameters {
                 time_step: 0.0,
                 tolerance: 1e-3,

@@ -118,6 +118,33 @@ fn state_round_trips_continue_bit_identically() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+#[test]
+fn state_round_trips_keep_the_first_order_hold_of_held_inputs() {
+    // ground.extrapolateHeldInputs continues a held input at the rate of its last two values:
+    // the last value is part of the state, so a restored run continues bit for bit.
+    let held = |i: &Inst| {
+        configure(i, 5);
+        i.ok(i.set_boolean(vr("ground.extrapolateHeldInputs"), true));
+    };
+    let i = Inst::initialized("held", held);
+    let head = run_inputs(&i, 0, STEPS / 2, H, false);
+    let s = i.get_state();
+    let bytes = i.serialize(s);
+    let tail = run_inputs(&i, STEPS / 2, STEPS / 2, H, false);
+    i.set_state(s);
+    assert!(run_inputs(&i, STEPS / 2, STEPS / 2, H, false) == tail, "set state in the same instance");
+    i.free_state(s);
+    let other = Inst::new("other");
+    let (st, d) = other.deserialize(&bytes);
+    other.ok(st);
+    other.set_state(d);
+    other.free_state(d);
+    assert!(run_inputs(&other, STEPS / 2, STEPS / 2, H, false) == tail, "deserialized into a new instance");
+    // The hold changes the run: without it the same held inputs give other outputs.
+    let plain = Inst::initialized("plain", |i| configure(i, 5));
+    assert!(run_inputs(&plain, 0, STEPS / 2, H, false) != head);
+}
+
 /// Helper of the test above, run in a child process: deserializes the state from
 /// RELIABILITY_STATE_IN into a fresh instance, continues the run and writes the output bits to
 /// RELIABILITY_TAIL_OUT. Does nothing when started without them.

@@ -69,8 +69,9 @@ pub const SCENARIO_ENTRY_TIME: f64 = 0.5;
 /// simulation's fixed grid and input pieces; 3: the crossing's constraint force and comfort
 /// exceedance time, control.gapBrakingAcceleration removed, on one branch, and the filters of the
 /// reported quantities and `solver.exactBeam` on another; 4: both; 5: the predictive
-/// constraint layer's parameters and its count of plans that failed).
-const STATE_VERSION: u32 = 5;
+/// constraint layer's parameters and its count of plans that failed; 6: the first-order hold of
+/// inputs given without their derivative).
+const STATE_VERSION: u32 = 6;
 
 /// The default scenario's parameters: MG-1 at v_res,1, wave speed 1000 m/s, wave passage.
 pub fn scenario() -> Parameters {
@@ -508,6 +509,11 @@ fn ground_parameters(t: &mut TableBuilder) {
         "Right tower = left tower delayed by span / waveSpeed (else its own input)",
         (|p| p.ground.right_from_lag, |p, v| p.ground.right_from_lag = v),
     );
+    t.boolean(
+        "ground.extrapolateHeldInputs",
+        "An input set without its derivative continues over the step at the rate of its last two values (first-order hold); else it is held",
+        (|p| p.ground.extrapolate_held_inputs, |p, v| p.ground.extrapolate_held_inputs = v),
+    );
 }
 
 /// The solver's parameters (section 5).
@@ -807,7 +813,34 @@ struct SavedState {
     parameters: Parameters,
     start_time: f64,
     inputs: [LinearInput; 2],
+    held: HeldInputs,
     simulation: Option<DynamicState>,
+}
+
+/// What the first-order hold of inputs given without their derivative needs
+/// (`ground.extrapolateHeldInputs`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct HeldInputs {
+    /// Whether the derivative of each input was set for the coming step.
+    rate_given: [bool; 2],
+    /// The time and value of each input at the start of the last step taken (s, m).
+    last: [Option<(f64, f64)>; 2],
+}
+
+impl HeldInputs {
+    /// The inputs of a step from `now`: an input set without its derivative gets the rate of its
+    /// last two values when `extrapolate` is on (and has a last value before now).
+    fn inputs(&self, inputs: [LinearInput; 2], now: f64, extrapolate: bool) -> [LinearInput; 2] {
+        let mut out = inputs;
+        for (i, input) in out.iter_mut().enumerate() {
+            if let (true, false, Some((then, value))) = (extrapolate, self.rate_given[i], self.last[i]) {
+                if now > then {
+                    input.rate = (input.value - value) / (now - then);
+                }
+            }
+        }
+        out
+    }
 }
 
 /// The FMU model with `SLOTS` vehicle slots.
@@ -817,6 +850,7 @@ pub struct MaglevBridge<const SLOTS: usize> {
     parameters: Parameters,
     start_time: f64,
     inputs: [LinearInput; 2],
+    held: HeldInputs,
     /// The running simulation, from fmi2ExitInitializationMode on.
     simulation: Option<Simulation>,
     /// In initialization mode: the simulation of the current parameters and start time, built
@@ -928,6 +962,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
             parameters: scenario(),
             start_time: 0.0,
             inputs: [LinearInput::default(); 2],
+            held: HeldInputs::default(),
             simulation: None,
             prepared: OnceCell::new(),
             derived: OnceCell::new(),
@@ -1019,6 +1054,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
             return Err(ModelError::new(format!("derivative of {} = {value} is not finite", variable.name)));
         }
         self.inputs[i].rate = value;
+        self.held.rate_given[i] = true;
         Ok(())
     }
 
@@ -1044,12 +1080,18 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
 
     fn do_step(&mut self, current_time: f64, step: f64) -> Result<StepInfo, StepError> {
         let sim = self.simulation.as_mut().ok_or_else(|| ModelError::new("the model is not initialized"))?;
-        let [left, right] = self.inputs;
+        let [left, right] =
+            self.held.inputs(self.inputs, current_time, self.parameters.ground.extrapolate_held_inputs);
+        // One clock: the simulation ends exactly where the layer says the FMU time is.
+        let result = sim.advance_to(current_time + step, left, right);
+        if result.is_ok() {
+            self.held.last = self.inputs.map(|input| Some((current_time, input.value)));
+        }
         // An input derivative holds for one step; the next step must set it again.
         self.inputs[0].rate = 0.0;
         self.inputs[1].rate = 0.0;
-        // One clock: the simulation ends exactly where the layer says the FMU time is.
-        match sim.advance_to(current_time + step, left, right) {
+        self.held.rate_given = [false; 2];
+        match result {
             Ok(_) => Ok(StepInfo::default()),
             // Nothing was done, and no smaller step helps: an error, with the state kept.
             Err(error @ (SolverError::InvalidInput(_) | SolverError::TimeStalled { .. })) => {
@@ -1069,6 +1111,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
             parameters: self.parameters.clone(),
             start_time: self.start_time,
             inputs: self.inputs,
+            held: self.held,
             simulation: self.simulation.as_ref().map(|s| s.state().clone()),
         };
         encode_state(STATE_VERSION, &saved)
@@ -1093,6 +1136,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
         self.parameters = saved.parameters;
         self.start_time = saved.start_time;
         self.inputs = saved.inputs;
+        self.held = saved.held;
         self.simulation = simulation;
         Ok(())
     }

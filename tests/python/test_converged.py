@@ -18,12 +18,13 @@ def unpacked(fmu):
     shutil.rmtree(unzipped, ignore_errors=True)
 
 
-def _slave(md, unzipped, name):
+def _slave(md, unzipped, name, extrapolate=False):
     vrs = {v.name: v.valueReference for v in md.modelVariables}
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
                       instanceName=name)
     slave.instantiate()
     slave.setReal([vrs["train.entryTime"]], [0.0])
+    slave.setBoolean([vrs["ground.extrapolateHeldInputs"]], [extrapolate])
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.exitInitializationMode()
@@ -38,8 +39,8 @@ def pulse(t):
     return 0.05 * (1 - math.cos(phase)), 0.05 * 2 * math.pi * math.sin(phase)
 
 
-def _pulse_run(md, unzipped, held):
-    slave, vrs = _slave(md, unzipped, "held" if held else "linear")
+def _pulse_run(md, unzipped, held, extrapolate=False):
+    slave, vrs = _slave(md, unzipped, "held" if held else "linear", extrapolate)
     left = vrs["ground.displacementLeft"]
     end = slave.getReal([vrs["train.crossingEnd"]])[0] + 0.5
     for i in range(int(round(end / STEP))):
@@ -63,6 +64,20 @@ def test_held_and_linear_inputs_agree_on_the_pulse_case(unpacked):
     # Issue 14 asks for 0.2 mm; the held input's half-step delay moves the range by about 0.3 mm
     # (a regression bound, the Rust test says the same).
     assert abs(range_held - range_linear) < 0.5e-3
+
+
+def test_held_inputs_with_the_first_order_hold_agree_with_linear_ones_on_the_pulse_case(unpacked):
+    # ground.extrapolateHeldInputs continues a held input at the rate of its last two values:
+    # no half-step delay, no staircase, so issue 14's 0.5 % and 0.2 mm hold.
+    md, unzipped = unpacked
+    a_held, range_held = _pulse_run(md, unzipped, held=True, extrapolate=True)
+    a_linear, range_linear = _pulse_run(md, unzipped, held=False, extrapolate=True)
+    a_plain, _ = _pulse_run(md, unzipped, held=True)
+    print(f"first-order hold: a_v,max {a_held:.5f} linear {a_linear:.5f}; "
+          f"gap range {range_held:.6f} linear {range_linear:.6f}")
+    assert a_held != a_plain
+    assert a_held / a_linear - 1 == pytest.approx(0, abs=0.005)
+    assert abs(range_held - range_linear) < 0.2e-3
 
 
 def test_the_default_crossing_reports_the_automatic_step_and_the_new_quantities(unpacked):

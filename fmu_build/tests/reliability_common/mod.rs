@@ -202,6 +202,11 @@ pub fn configure(i: &Inst, k: u32) {
 /// Every Real and Integer output's bits after each of `steps` steps of `h` from step `from`,
 /// with the ground input and its rate set before each step.
 pub fn run(i: &Inst, from: usize, steps: usize, h: f64) -> Vec<u64> {
+    run_inputs(i, from, steps, h, true)
+}
+
+/// As `run`, with the input's rate set before each step or not (`rates`).
+pub fn run_inputs(i: &Inst, from: usize, steps: usize, h: f64, rates: bool) -> Vec<u64> {
     let reals = vrs_of(VarType::Real, Some(Causality::Output));
     let integers = vrs_of(VarType::Integer, Some(Causality::Output));
     let left = vr("ground.displacementLeft");
@@ -209,7 +214,9 @@ pub fn run(i: &Inst, from: usize, steps: usize, h: f64) -> Vec<u64> {
     for n in from..from + steps {
         let t = n as f64 * h;
         i.ok(i.set_real(left, ground(t)));
-        i.ok(i.set_derivative(left, 1, ground_rate(t)));
+        if rates {
+            i.ok(i.set_derivative(left, 1, ground_rate(t)));
+        }
         i.ok(i.step(t, h));
         bits.extend(i.reals(&reals).into_iter().map(f64::to_bits));
         bits.extend(i.integers(&integers).into_iter().map(|x| x as u32 as u64));
