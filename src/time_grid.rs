@@ -10,8 +10,11 @@
 pub const MAX_STEPS_PER_CALL: u64 = 100_000;
 
 /// A time within this fraction of dt of a grid node is that node. It absorbs the round-off
-/// of a master's sums of communication steps, so that steps of dt stay on the grid.
-pub const NODE_TOLERANCE: f64 = 1e-9;
+/// of a master's sums of communication steps, so that steps of dt stay on the grid: summing
+/// 5 ms drifts from n dt by 1.6e-9 dt at 44 s and 4.4e-8 dt at 200 s (a tolerance of 1e-9 let
+/// the summed communication points of a TAP017 crossing fall off the grid, each then costing a
+/// partial step). A node time is then at most 1e-6 dt from the master's time.
+pub const NODE_TOLERANCE: f64 = 1e-6;
 
 /// Where a time falls on the grid.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,7 +63,7 @@ mod tests {
     fn sums_of_the_step_stay_on_the_grid_and_remainders_do_not() {
         let grid = TimeGrid { start: 0.0, step: 0.005 };
         let mut t = 0.0;
-        for k in 1..=2000u64 {
+        for k in 1..=40_000u64 {
             t += 0.005;
             let point = grid.locate(t);
             assert!(point.on_node && point.node == k as f64, "{t} {point:?}");
