@@ -53,6 +53,16 @@ fn eight_instances_on_eight_threads_equal_the_sequential_runs() {
     }
 }
 
+/// A new instance set to the serialized state `bytes`.
+fn restored(bytes: &[u8]) -> Inst {
+    let other = Inst::new("other");
+    let (st, d) = other.deserialize(bytes);
+    other.ok(st);
+    other.set_state(d);
+    other.free_state(d);
+    other
+}
+
 #[test]
 fn state_round_trips_continue_bit_identically() {
     let i = Inst::initialized("original", |i| configure(i, 5));
@@ -78,11 +88,7 @@ fn state_round_trips_continue_bit_identically() {
     i.free_state(s);
 
     // Into a new instance (state instantiated: the copy carries the layer state too).
-    let other = Inst::new("other");
-    let (st, d) = other.deserialize(&bytes);
-    other.ok(st);
-    other.set_state(d);
-    other.free_state(d);
+    let other = restored(&bytes);
     assert!(run(&other, STEPS / 2, STEPS / 2, H) == tail, "deserialized into a new instance");
 
     // fmi2GetFMUstate overwriting an existing copy.
@@ -134,11 +140,7 @@ fn state_round_trips_keep_the_first_order_hold_of_held_inputs() {
     i.set_state(s);
     assert!(run_inputs(&i, STEPS / 2, STEPS / 2, H, false) == tail, "set state in the same instance");
     i.free_state(s);
-    let other = Inst::new("other");
-    let (st, d) = other.deserialize(&bytes);
-    other.ok(st);
-    other.set_state(d);
-    other.free_state(d);
+    let other = restored(&bytes);
     assert!(run_inputs(&other, STEPS / 2, STEPS / 2, H, false) == tail, "deserialized into a new instance");
     // The hold changes the run: without it the same held inputs give other outputs.
     let plain = Inst::initialized("plain", |i| configure(i, 5));
