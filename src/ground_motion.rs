@@ -41,6 +41,8 @@ pub struct InputPiece {
     pub left: LinearInput,
     /// Right tower input (unused with a lag).
     pub right: LinearInput,
+    /// Since when each tower's input (left, right) has been at rest, None while it moves (s).
+    pub rest_since: [Option<f64>; 2],
 }
 
 /// The towers' horizontal displacements d_x0(t), d_xL(t), the support movements of eq. (4):
@@ -58,13 +60,23 @@ pub struct TowerMotion {
     /// Earlier (start, left input) pieces, oldest first, covering at least the lag window;
     /// kept only with a lag.
     history: VecDeque<(f64, LinearInput)>,
+    /// Since when each tower's input (left, right) has been at rest: no rate and the value it
+    /// had; None while it moves (s).
+    rest_since: [Option<f64>; 2],
 }
 
 impl TowerMotion {
     /// Ground at rest at zero; `lag` is L / c when the right tower follows the left one.
     pub fn new(lag: Option<f64>, start: f64) -> Self {
         let history = VecDeque::with_capacity(if lag.is_some() { 4096 } else { 0 });
-        TowerMotion { lag, start, left: LinearInput::default(), right: LinearInput::default(), history }
+        TowerMotion {
+            lag,
+            start,
+            left: LinearInput::default(),
+            right: LinearInput::default(),
+            history,
+            rest_since: [Some(start); 2],
+        }
     }
 
     /// Whether every number of the state (inputs, lag, history) is finite.
@@ -73,11 +85,12 @@ impl TowerMotion {
         inputs.iter().all(|x| x.is_finite())
             && self.lag.is_none_or(f64::is_finite)
             && self.history.iter().all(|(t, x)| t.is_finite() && x.value.is_finite() && x.rate.is_finite())
+            && self.rest_since.iter().flatten().all(|t| t.is_finite())
     }
 
     /// The current piece.
     pub fn piece(&self) -> InputPiece {
-        InputPiece { start: self.start, left: self.left, right: self.right }
+        InputPiece { start: self.start, left: self.left, right: self.right, rest_since: self.rest_since }
     }
 
     /// Starts the piece of the interval from `start`; the current one joins the history. A
@@ -85,6 +98,14 @@ impl TowerMotion {
     pub fn set_inputs(&mut self, start: f64, left: LinearInput, right: LinearInput) {
         if self.lag.is_some() && start > self.start {
             self.history.push_back((self.start, self.left));
+        }
+        for ((since, new), old) in self.rest_since.iter_mut().zip([left, right]).zip([self.left, self.right])
+        {
+            *since = match *since {
+                _ if new.rate != 0.0 => None,
+                Some(earlier) if new.value == old.value => Some(earlier),
+                _ => Some(start),
+            };
         }
         self.start = start;
         self.left = left;
@@ -97,6 +118,7 @@ impl TowerMotion {
             self.history.pop_back();
         }
         (self.start, self.left, self.right) = (before.start, before.left, before.right);
+        self.rest_since = before.rest_since;
     }
 
     /// Forgets the pieces that no time from `t` on reaches back to (t - lag and later).
@@ -110,6 +132,17 @@ impl TowerMotion {
                 break;
             }
             self.history.pop_front();
+        }
+    }
+
+    /// How long the inputs whose future the forecast does not know have been at rest at t (s):
+    /// the left tower's with a lag (the right one then follows it), else the shorter of the
+    /// two; 0 while one moves.
+    pub fn at_rest_for(&self, t: f64) -> f64 {
+        let rest = |since: Option<f64>| since.map_or(0.0, |since| (t - since).max(0.0));
+        match self.lag {
+            Some(_) => rest(self.rest_since[0]),
+            None => rest(self.rest_since[0]).min(rest(self.rest_since[1])),
         }
     }
 

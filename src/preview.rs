@@ -15,8 +15,10 @@
 //! The band is shrunk ahead by the forecast's expected error: the unknown future of the ground
 //! motion makes the forecast drift like an unknown constant acceleration of the guideway, so the
 //! margin grows as tau^2 / 2 times `FORECAST_DRIFT`, from 4 % of the band (between knots) up to
-//! half the band (`margin`). The constants are the best of a sweep on the section 6.5 scenarios
-//! (BENCHMARKS.md section 8).
+//! half the band (`margin`). That part follows the ground's recent activity: once the inputs
+//! whose future is unknown rest (`TowerMotion::at_rest_for`), it fades in `REST_FADE`, so that a
+//! bridge vibrating freely under still ground is met with the whole band less 4 %. The
+//! constants are the best of a sweep on the section 6.5 scenarios (BENCHMARKS.md section 8).
 
 use crate::forecast::{GuidewayForecast, MovingLoad};
 use crate::simulation::Simulation;
@@ -34,6 +36,9 @@ const JERK_PEAK_ALLOWANCE: f64 = 1.2;
 /// The margin of the band, a fraction of it, that the jerk bound may not take (the gap between
 /// knots): where the plan's moves are out of the bound's reach, only this one is kept.
 const BAND_MARGIN: f64 = 0.02;
+/// How fast the margin against the unknown ground motion fades once the left tower's input is
+/// at rest (s): margins follow the ground's recent activity, not only the lead time.
+const REST_FADE: f64 = 0.1;
 /// The highest peak acceleration a plan may use (m/s^2): beyond it the reactive law takes over.
 const CEILING: f64 = 50.0;
 
@@ -55,7 +60,7 @@ pub(crate) struct PreviewLayer {
     kernel: ViabilityKernel,
     loads: Vec<MovingLoad>,
     tube: Vec<Corridor>,
-    /// The half-band left at each knot (m): fixed by the band and the knots, so made once.
+    /// The half-band left at each knot this step (m).
     half_bands: Vec<f64>,
     /// Where each mass's two least-peak searches (within the jerk reach, any moves) ended last
     /// step: where they start (their results do not depend on it).
@@ -71,7 +76,7 @@ impl PreviewLayer {
         let k = sim.offsets.len();
         let band = sim.parameters.control.gap_band;
         PreviewLayer {
-            half_bands: (1..=PREVIEW_KNOTS).map(|j| band - margin(band, j as f64 * knot)).collect(),
+            half_bands: vec![band; PREVIEW_KNOTS],
             forecast: GuidewayForecast::new(&sim.beam, knot, PREVIEW_KNOTS, k),
             kernel: ViabilityKernel::new(knot, PREVIEW_KNOTS),
             loads: vec![MovingLoad { position: 0.0, load: 0.0 }; k],
@@ -82,9 +87,10 @@ impl PreviewLayer {
     }
 }
 
-/// The half-band (m) left at `ahead` seconds for a band of half-width `band`.
-fn margin(band: f64, ahead: f64) -> f64 {
-    (MIN_MARGIN * band + 0.5 * FORECAST_DRIFT * ahead * ahead).min(0.5 * band)
+/// The margin (m) at `ahead` seconds for a band of half-width `band`, the part against the
+/// ground's unknown future weighted by `activity` (1 while the ground moves).
+fn margin(band: f64, ahead: f64, activity: f64) -> f64 {
+    (MIN_MARGIN * band + activity * 0.5 * FORECAST_DRIFT * ahead * ahead).min(0.5 * band)
 }
 
 impl Simulation {
@@ -117,6 +123,11 @@ impl Simulation {
             |x| profile.at(x),
         );
         let (a_max, band) = (p.control.max_acceleration, p.control.gap_band);
+        let activity = libm::exp(-ground.at_rest_for(t) / REST_FADE);
+        let knot = layer.forecast.knot();
+        for (j, half) in layer.half_bands.iter_mut().enumerate() {
+            *half = band - margin(band, (j + 1) as f64 * knot, activity);
+        }
         let final_half = layer.half_bands[PREVIEW_KNOTS - 1];
         for k in 0..self.offsets.len() {
             let x = layer.loads[k].position;

@@ -20,6 +20,8 @@
 
 /// The least peak is found to this relative resolution (about 0.2 %).
 const PEAK_RESOLUTION: f64 = 1.0 / 512.0;
+/// The grid index of twice the floor, 512 ln 2: where a search without a hint starts.
+const DOUBLED_FLOOR: u32 = 355;
 
 /// The accelerations a mass can reach over a plan: starting from `now`, changing by at most
 /// `jerk` per second, the first move taken `first` seconds from now. It bounds the moves of
@@ -214,7 +216,7 @@ impl ViabilityKernel {
         // Index 0 fails. Gallop from the hint (without one, from a doubling of the floor: peaks
         // of a few times a_max are the usual case) to an index that fails and one that does not,
         // then bisect between them.
-        let first = hint.unwrap_or(355).clamp(1, last.max(1));
+        let first = hint.unwrap_or(DOUBLED_FLOOR).clamp(1, last.max(1));
         let (mut low, mut high, mut best);
         match moves_at(self, first) {
             Some(moves) => {

@@ -2,7 +2,7 @@
 mod common;
 
 use common::{burst, crossing, crossing_end, run_until, still};
-use maglev_bridge::{Parameters, Simulation};
+use maglev_bridge::{LinearInput, Parameters, Simulation, TowerMotion};
 
 fn compare_runs(a: &Simulation, b: &Simulation) -> f64 {
     let mut worst: f64 = 0.0;
@@ -153,4 +153,44 @@ fn held_and_linear_inputs_build_the_lagged_tower_alike_and_agree_on_the_pulse_ca
     // on average, which moves the gap range by about 0.3 mm here (a regression bound, not the
     // issue's figure).
     assert!((range_held - range_linear).abs() < 0.5e-3);
+}
+
+#[test]
+fn the_inputs_rest_is_tracked_through_held_values_rates_and_reverts() {
+    // With a lag the left tower's rest counts (the right one follows it); without, the shorter.
+    let still = LinearInput { value: 0.02, rate: 0.0 };
+    let moving = LinearInput { value: 0.01, rate: 0.5 };
+    let mut towers = TowerMotion::new(Some(0.1), 0.0);
+    assert_eq!(towers.at_rest_for(0.3), 0.3, "at rest from the start");
+    towers.set_inputs(0.5, moving, moving);
+    assert_eq!(towers.at_rest_for(0.6), 0.0);
+    towers.set_inputs(1.0, still, still);
+    let before = towers.piece();
+    towers.set_inputs(1.5, still, still);
+    assert_eq!(towers.at_rest_for(1.75), 0.75, "a value held again continues the rest");
+    towers.set_inputs(2.0, LinearInput { value: 0.03, rate: 0.0 }, still);
+    assert_eq!(towers.at_rest_for(2.25), 0.25, "another value starts a new rest");
+    towers.revert_to(before);
+    assert_eq!(towers.at_rest_for(1.25), 0.25, "a revert takes the rest back");
+    let mut independent = TowerMotion::new(None, 0.0);
+    independent.set_inputs(1.0, still, moving);
+    assert_eq!(independent.at_rest_for(1.5), 0.0, "the right tower moves");
+    independent.set_inputs(2.0, still, still);
+    assert_eq!(independent.at_rest_for(2.5), 0.5);
+}
+
+#[test]
+fn with_the_ground_at_rest_the_predictive_layer_keeps_only_the_margin_between_knots() {
+    // The margin against the ground's unknown future fades once the inputs rest: on a crossing
+    // with the ground still the band (dh = 0.02 m) is never approached (0.142-0.167 m), and the
+    // predictive rule base gives the free run's maxima bit for bit.
+    let mut free = Parameters::mg1();
+    free.train.entry_time = 0.5;
+    let mut layer = free.clone();
+    layer.control.constraints = true;
+    let (free, layer) = (crossing(&free, &still, 0.0).unwrap(), crossing(&layer, &still, 0.0).unwrap());
+    let (a, b) = (&free.state().maxima, &layer.state().maxima);
+    println!("a_v,max free {} predictive {}", a.max_acceleration, b.max_acceleration);
+    assert!(a.max_acceleration == b.max_acceleration && a.min_gap == b.min_gap && a.max_gap == b.max_gap);
+    assert_eq!(layer.state().exceedances.iter().sum::<u64>(), 0);
 }

@@ -70,7 +70,7 @@ pub const SCENARIO_ENTRY_TIME: f64 = 0.5;
 /// exceedance time, control.gapBrakingAcceleration removed, on one branch, and the filters of the
 /// reported quantities and `solver.exactBeam` on another; 4: both; 5: the predictive
 /// constraint layer's parameters and its count of plans that failed; 6: the first-order hold of
-/// inputs given without their derivative).
+/// inputs given without their derivative, and since when the tower inputs rest).
 const STATE_VERSION: u32 = 6;
 
 /// The default scenario's parameters: MG-1 at v_res,1, wave speed 1000 m/s, wave passage.
