@@ -99,12 +99,15 @@ impl TowerMotion {
         if self.lag.is_some() && start > self.start {
             self.history.push_back((self.start, self.left));
         }
+        // An input rests from the first piece that holds the value the one before ended at; a
+        // rate or a jump (a held input taking a new value) is motion.
+        let elapsed = start - self.start;
         for ((since, new), old) in self.rest_since.iter_mut().zip([left, right]).zip([self.left, self.right])
         {
             *since = match *since {
-                _ if new.rate != 0.0 => None,
-                Some(earlier) if new.value == old.value => Some(earlier),
-                _ => Some(start),
+                _ if new.rate != 0.0 || new.value != old.at(elapsed) => None,
+                Some(earlier) => Some(earlier),
+                None => Some(start),
             };
         }
         self.start = start;

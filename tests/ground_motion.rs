@@ -164,19 +164,24 @@ fn the_inputs_rest_is_tracked_through_held_values_rates_and_reverts() {
     assert_eq!(towers.at_rest_for(0.3), 0.3, "at rest from the start");
     towers.set_inputs(0.5, moving, moving);
     assert_eq!(towers.at_rest_for(0.6), 0.0);
+    // The moving piece ends at 0.01 + 0.5 * 0.5 = 0.26 m: a held 0.02 m is a jump, not rest.
     towers.set_inputs(1.0, still, still);
+    assert_eq!(towers.at_rest_for(1.2), 0.0, "a jump is motion");
     let before = towers.piece();
     towers.set_inputs(1.5, still, still);
-    assert_eq!(towers.at_rest_for(1.75), 0.75, "a value held again continues the rest");
-    towers.set_inputs(2.0, LinearInput { value: 0.03, rate: 0.0 }, still);
-    assert_eq!(towers.at_rest_for(2.25), 0.25, "another value starts a new rest");
+    assert_eq!(towers.at_rest_for(1.75), 0.25, "the value held again rests");
+    towers.set_inputs(2.0, still, still);
+    assert_eq!(towers.at_rest_for(2.25), 0.75, "and goes on resting");
+    towers.set_inputs(2.5, LinearInput { value: 0.03, rate: 0.0 }, still);
+    assert_eq!(towers.at_rest_for(2.75), 0.0, "another held value is motion again");
     towers.revert_to(before);
-    assert_eq!(towers.at_rest_for(1.25), 0.25, "a revert takes the rest back");
+    assert_eq!(towers.at_rest_for(1.25), 0.0, "a revert takes the rest back");
     let mut independent = TowerMotion::new(None, 0.0);
-    independent.set_inputs(1.0, still, moving);
+    independent.set_inputs(1.0, LinearInput::default(), moving);
     assert_eq!(independent.at_rest_for(1.5), 0.0, "the right tower moves");
-    independent.set_inputs(2.0, still, still);
-    assert_eq!(independent.at_rest_for(2.5), 0.5);
+    let stopped = LinearInput { value: 0.01 + 0.5 * 1.0, rate: 0.0 };
+    independent.set_inputs(2.0, LinearInput::default(), stopped);
+    assert_eq!(independent.at_rest_for(2.5), 0.5, "both rest: the right one since it stopped");
 }
 
 #[test]
