@@ -73,13 +73,20 @@ def assert_bit_identical(two, three, names):
 def test_maglev_bridge_gives_the_fmi2_numbers_bit_for_bit(record):
     names = outputs_of(fmi2_path("MaglevBridge"))
     # The default crossing (0 to 3.4 s) shaken by the record from its start: every output moves.
-    run = dict(output=names, step_size=STEP, output_interval=STEP, input=fmpy_input(record),
-               start_values={"train.entryTime": 0.5, "ground.waveSpeed": 500.0})
-    two = simulate_fmu(fmi2_path("MaglevBridge"), **run)
-    three = simulate_fmu(fmi3_path("MaglevBridge"), **run)
-    assert len(two) > 600
-    assert np.ptp(two["vehicle[1].gap"]) > 0.005 and two["bridge.maxMidspanAcceleration"][-1] > 0
-    assert_bit_identical(two, three, names)
+    # fmpy sets no input derivatives: the inputs are held, or continued at the rate of their last
+    # two values with ground.extrapolateHeldInputs (the same in both builds).
+    runs = {}
+    for hold in (False, True):
+        run = dict(output=names, step_size=STEP, output_interval=STEP, input=fmpy_input(record),
+                   start_values={"train.entryTime": 0.5, "ground.waveSpeed": 500.0,
+                                 "ground.extrapolateHeldInputs": hold})
+        two = simulate_fmu(fmi2_path("MaglevBridge"), **run)
+        three = simulate_fmu(fmi3_path("MaglevBridge"), **run)
+        assert len(two) > 600
+        assert np.ptp(two["vehicle[1].gap"]) > 0.005 and two["bridge.maxMidspanAcceleration"][-1] > 0
+        assert_bit_identical(two, three, names)
+        runs[hold] = two
+    assert not np.array_equal(runs[False]["vehicle[1].gap"], runs[True]["vehicle[1].gap"])
 
 
 def test_ground_motion_gives_the_fmi2_numbers_bit_for_bit():
