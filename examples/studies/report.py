@@ -274,7 +274,7 @@ def write_report(out):
         md.append(f"## Section 6.5 against the physical limit (a_max = {t['a_max_m_s2']} m/s^2, dh = {t['gap_band_m']} m)\n")
         md.append(f"MG-1, smooth rail, 16 modes, output and LP grid {t['step_s']} s at the FMU's default internal "
                   "step (solver.timeStep = 0: automatic), tower inputs linear over each step; "
-                  "TAP017 EW entering at 42.5 s, or a 0.1 m raised-cosine tower pulse of 1 s from the entry. "
+                  "TAP017 EW entering at 42.5 s, or a 0.1 m raised-cosine tower pulse of 1 s from the entry (or ending at it). "
                   "The LP bound is the smallest peak acceleration of any trajectory that keeps every mass's gap in "
                   "the band, the mass at rest until it enters, over the guideway the run without the rule base "
                   "shows (`python/maglev_tools/lp_bound.py`). Jerk: the largest |a(t + dt) - a(t)| / dt.\n")
@@ -305,7 +305,11 @@ def write_report(out):
                   "horizon. It holds the band with a fraction of the reactive peak and jerk, and stays above "
                   "the bound by the ratio in the last column: the bound knows the future ground motion, the "
                   "forecast only extrapolates it, and a receding-horizon plan is myopic (BENCHMARKS.md "
-                  "section 8). The on-board knowledge of the bridge's state it assumes is an idealisation "
+                  "section 8). Where the bridge vibrates freely under still ground (the pulse ending at the "
+                  "entry) the forecast is close and the margins fade, yet the ratio is largest: the comfort "
+                  "target the layer keeps wherever the band allows is the LQR's, which tracks the nominal gap "
+                  "and so follows the guideway's oscillation, while the bound rides nearly still through it. "
+                  "The on-board knowledge of the bridge's state it assumes is an idealisation "
                   "(docs/INTERPRETATION.md).\n")
     t = s["converged"]
     if t:

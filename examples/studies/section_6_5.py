@@ -6,7 +6,8 @@ MG-1, a_max = 0.5 m/s^2, dh = 0.02 m, smooth rail, 16 modes, the FMU's step (5 m
 linear over each step (with derivatives). Scenarios: the TAP017 EW record as the demo (entry 42.5 s;
 the ground options apply) at c = 1000 m/s and 218 km/h, 300 km/h, and c = 500 m/s at 218 km/h; a
 0.1 m raised-cosine tower pulse of 1 s starting at the entry, 218 km/h; without --quick also
-c = 1000 m/s at 150, 250 and 350 km/h. The guideway height under each mass for the bound,
+c = 1000 m/s at 150, 250 and 350 km/h and the pulse ending at the entry (the bridge then vibrates
+freely under still ground while the train crosses). The guideway height under each mass for the bound,
 z_k = y_k - (h_k - h0), is taken from the run without the rule base; each mass rests until it
 enters. The jerk is the largest |a(t + dt) - a(t)| / dt of any mass over the crossing window.
 
@@ -34,11 +35,16 @@ CONFIGS = {"no rule base": {"control.constraints": False},
            "predictive": {"control.constraints": True, "control.previewHorizon": PREVIEW}}
 
 
-def pulse_record(entry, lead):
-    """0.1 m raised cosine over 1 s from the entry, at rest before and after."""
+def pulse_record(entry, lead, shift=0.0):
+    """0.1 m raised cosine over 1 s from `shift` seconds after the entry, at rest before and after."""
     t = np.arange(0.0, lead + 10.0, 0.001) + (entry - lead)
-    d = np.where((t >= entry) & (t <= entry + 1.0), 0.05 * (1 - np.cos(2 * np.pi * (t - entry))), 0.0)
+    begin = entry + shift
+    d = np.where((t >= begin) & (t <= begin + 1.0), 0.05 * (1 - np.cos(2 * np.pi * (t - begin))), 0.0)
     return Record("0.1 m raised-cosine pulse, 1 s", 0.001, d, start=t[0], kind="displacement")
+
+
+# Pulse scenarios: the time from the entry to the pulse's start (s).
+PULSES = {"pulse 0.1 m": 0.0, "pulse 0.1 m ending at the entry": -1.0}
 
 
 def scenarios(args, ground):
@@ -46,6 +52,7 @@ def scenarios(args, ground):
             ("pulse 0.1 m", 1000.0, 218.0)]
     if not args.quick:
         rows += [("TAP017 EW", 1000.0, v) for v in (150.0, 250.0, 350.0)]
+        rows += [("pulse 0.1 m ending at the entry", 1000.0, 218.0)]
     elif args.quick:
         rows = rows[:1] + rows[3:]
     return rows
@@ -61,7 +68,7 @@ def main(argv=None):
     for source, c, kmh in scenarios(args, ground):
         base = {**MG1, **RULES, "ground.waveSpeed": c, "train.speed": kmh / 3.6}
         entry = ground.entry_time(base)
-        record = ground.record if source.startswith("TAP017") else pulse_record(entry, ground.lead)
+        record = ground.record if source.startswith("TAP017") else pulse_record(entry, ground.lead, PULSES[source])
         for label, extra in CONFIGS.items():
             p = {**base, **extra, "train.entryTime": entry}
             cases.append(Case(p, start=ground.start_time(entry), ground=record, step=STEP, histories=tuple(names),
