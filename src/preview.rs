@@ -36,8 +36,8 @@ const JERK_PEAK_ALLOWANCE: f64 = 1.2;
 /// The margin of the band, a fraction of it, that the jerk bound may not take (the gap between
 /// knots): where the plan's moves are out of the bound's reach, only this one is kept.
 const BAND_MARGIN: f64 = 0.02;
-/// How fast the margin against the unknown ground motion fades once the left tower's input is
-/// at rest (s): margins follow the ground's recent activity, not only the lead time.
+/// How fast the margin against the unknown ground motion fades once the inputs whose future is
+/// unknown rest (s): margins follow the ground's recent activity, not only the lead time.
 const REST_FADE: f64 = 0.1;
 /// The highest peak acceleration a plan may use (m/s^2): beyond it the reactive law takes over.
 const CEILING: f64 = 50.0;
