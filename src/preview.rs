@@ -93,6 +93,21 @@ fn margin(band: f64, ahead: f64, activity: f64) -> f64 {
     (MIN_MARGIN * band + activity * 0.5 * FORECAST_DRIFT * ahead * ahead).min(0.5 * band)
 }
 
+/// The band around the forecast heights with the half-width of each knot.
+fn fill_tube(tube: &mut [Corridor], heights: &[f64], halves: &[f64]) {
+    for ((corridor, &z), &half) in tube.iter_mut().zip(heights).zip(halves) {
+        *corridor = Corridor { lower: z - half, upper: z + half };
+    }
+}
+
+/// The rates at the horizon from which a mass can still stop, relative to the guideway's
+/// `final_rate`, with `peak` inside what is left of the band there (`half`): beyond the horizon
+/// the gap must stay in the band too.
+fn stoppable_rates(final_rate: f64, peak: f64, half: f64) -> (f64, f64) {
+    let spare = (peak * half).sqrt();
+    (final_rate - spare, final_rate + spare)
+}
+
 impl Simulation {
     /// Plans every mass's first move from the state at node time t (see the module docs).
     pub(crate) fn plan_preview(&mut self, t: f64) {
@@ -135,17 +150,9 @@ impl Simulation {
                 layer.plans[k] = Plan::Reactive;
                 continue;
             }
-            for ((corridor, &z), &half) in
-                layer.tube.iter_mut().zip(layer.forecast.heights(k)).zip(&layer.half_bands)
-            {
-                *corridor = Corridor { lower: z - half, upper: z + half };
-            }
+            fill_tube(&mut layer.tube, layer.forecast.heights(k), &layer.half_bands);
             let final_rate = layer.forecast.final_rate(k);
-            // Beyond the horizon the mass must still be stoppable in what is left of the band.
-            let rates = |peak: f64| {
-                let spare = (peak * final_half).sqrt();
-                (final_rate - spare, final_rate + spare)
-            };
+            let rates = |peak: f64| stoppable_rates(final_rate, peak, final_half);
             let s = &self.state.masses[k];
             let start = [s.displacement, s.velocity];
             // First a plan within the jerk bound (its first move within max_jerk dt of the
@@ -180,11 +187,8 @@ impl Simulation {
             // The moves that keep the band less `BAND_MARGIN` at the plan's peak contain the
             // plan's; the jerk bound takes what it reaches of them, or their nearest move.
             let half = band * (1.0 - BAND_MARGIN);
-            for (corridor, &z) in layer.tube.iter_mut().zip(layer.forecast.heights(k)) {
-                *corridor = Corridor { lower: z - half, upper: z + half };
-            }
-            let spare = (peak * half).sqrt();
-            let band_rates = (final_rate - spare, final_rate + spare);
+            fill_tube(&mut layer.tube, layer.forecast.heights(k), &[half; PREVIEW_KNOTS]);
+            let band_rates = stoppable_rates(final_rate, peak, half);
             layer.plans[k] = match kernel.first_moves(start, &layer.tube, band_rates, peak, ANY_MOVE) {
                 Some((wide_low, wide_high)) => {
                     Plan::Moves(near_low.clamp(wide_low, wide_high), near_high.clamp(wide_low, wide_high))

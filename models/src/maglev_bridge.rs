@@ -812,34 +812,32 @@ struct SavedState {
     slots: usize,
     parameters: Parameters,
     start_time: f64,
-    inputs: [LinearInput; 2],
-    held: HeldInputs,
+    inputs: [TowerInput; 2],
     simulation: Option<DynamicState>,
 }
 
-/// What the first-order hold of inputs given without their derivative needs
-/// (`ground.extrapolateHeldInputs`).
+/// One tower's input as the importer sets it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-struct HeldInputs {
-    /// Whether the derivative of each input was set for the coming step.
-    rate_given: [bool; 2],
-    /// The time and value of each input at the start of the last step taken (s, m).
-    last: [Option<(f64, f64)>; 2],
+struct TowerInput {
+    /// The displacement set (m).
+    value: f64,
+    /// Its derivative, when set for the coming step (m/s).
+    rate: Option<f64>,
+    /// The time and value at the start of the last step taken (s, m): the first-order hold's
+    /// earlier point (`ground.extrapolateHeldInputs`).
+    last: Option<(f64, f64)>,
 }
 
-impl HeldInputs {
-    /// The inputs of a step from `now`: an input set without its derivative gets the rate of its
-    /// last two values when `extrapolate` is on (and has a last value before now).
-    fn inputs(&self, inputs: [LinearInput; 2], now: f64, extrapolate: bool) -> [LinearInput; 2] {
-        let mut out = inputs;
-        for (i, input) in out.iter_mut().enumerate() {
-            if let (true, false, Some((then, value))) = (extrapolate, self.rate_given[i], self.last[i]) {
-                if now > then {
-                    input.rate = (input.value - value) / (now - then);
-                }
-            }
-        }
-        out
+impl TowerInput {
+    /// The input over a step from `now`: linear at the derivative set; without one held, or
+    /// with `extrapolate` at the rate from the last value to this one.
+    fn over_step(&self, now: f64, extrapolate: bool) -> LinearInput {
+        let rate = match (self.rate, self.last) {
+            (Some(rate), _) => rate,
+            (None, Some((then, value))) if extrapolate && now > then => (self.value - value) / (now - then),
+            _ => 0.0,
+        };
+        LinearInput { value: self.value, rate }
     }
 }
 
@@ -849,8 +847,7 @@ pub struct MaglevBridge<const SLOTS: usize> {
     table: Arc<Table<Access>>,
     parameters: Parameters,
     start_time: f64,
-    inputs: [LinearInput; 2],
-    held: HeldInputs,
+    inputs: [TowerInput; 2],
     /// The running simulation, from fmi2ExitInitializationMode on.
     simulation: Option<Simulation>,
     /// In initialization mode: the simulation of the current parameters and start time, built
@@ -961,8 +958,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
             table: Arc::new(build_table(SLOTS)),
             parameters: scenario(),
             start_time: 0.0,
-            inputs: [LinearInput::default(); 2],
-            held: HeldInputs::default(),
+            inputs: [TowerInput::default(); 2],
             simulation: None,
             prepared: OnceCell::new(),
             derived: OnceCell::new(),
@@ -1053,8 +1049,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
         if !value.is_finite() {
             return Err(ModelError::new(format!("derivative of {} = {value} is not finite", variable.name)));
         }
-        self.inputs[i].rate = value;
-        self.held.rate_given[i] = true;
+        self.inputs[i].rate = Some(value);
         Ok(())
     }
 
@@ -1080,17 +1075,17 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
 
     fn do_step(&mut self, current_time: f64, step: f64) -> Result<StepInfo, StepError> {
         let sim = self.simulation.as_mut().ok_or_else(|| ModelError::new("the model is not initialized"))?;
-        let [left, right] =
-            self.held.inputs(self.inputs, current_time, self.parameters.ground.extrapolate_held_inputs);
+        let extrapolate = self.parameters.ground.extrapolate_held_inputs;
+        let [left, right] = self.inputs.map(|input| input.over_step(current_time, extrapolate));
         // One clock: the simulation ends exactly where the layer says the FMU time is.
         let result = sim.advance_to(current_time + step, left, right);
-        if result.is_ok() {
-            self.held.last = self.inputs.map(|input| Some((current_time, input.value)));
+        for input in &mut self.inputs {
+            if result.is_ok() {
+                input.last = Some((current_time, input.value));
+            }
+            // An input derivative holds for one step; the next step must set it again.
+            input.rate = None;
         }
-        // An input derivative holds for one step; the next step must set it again.
-        self.inputs[0].rate = 0.0;
-        self.inputs[1].rate = 0.0;
-        self.held.rate_given = [false; 2];
         match result {
             Ok(_) => Ok(StepInfo::default()),
             // Nothing was done, and no smaller step helps: an error, with the state kept.
@@ -1111,7 +1106,6 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
             parameters: self.parameters.clone(),
             start_time: self.start_time,
             inputs: self.inputs,
-            held: self.held,
             simulation: self.simulation.as_ref().map(|s| s.state().clone()),
         };
         encode_state(STATE_VERSION, &saved)
@@ -1136,7 +1130,6 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
         self.parameters = saved.parameters;
         self.start_time = saved.start_time;
         self.inputs = saved.inputs;
-        self.held = saved.held;
         self.simulation = simulation;
         Ok(())
     }
