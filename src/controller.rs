@@ -260,15 +260,26 @@ pub(crate) fn correct_mass(
     s.error_acceleration = free_error_acceleration;
     // The acceleration the rule base prescribes, if any, and whether the gap rule set it.
     let prescribed = match rules {
-        Some(RuleInputs { limits, step, plan: Some(Plan::Moves(low, high)), max_jerk, .. }) => {
-            // The predictive layer: the comfort target, reached at no more than the jerk bound,
-            // inside the plan's admissible moves (which win over the jerk bound: they are the
-            // gap's safety).
+        Some(RuleInputs {
+            limits,
+            step,
+            plan: Some(plan @ (Plan::Moves { .. } | Plan::Release)),
+            max_jerk,
+            ..
+        }) => {
+            // The predictive layer: the ride target (or the LQR's comfort target), reached at no
+            // more than the jerk bound, inside the plan's admissible moves (which win over the
+            // jerk bound: they are the gap's safety). Past the bridge, the comfort target alone.
+            let (low, high, ride) = match plan {
+                Plan::Moves { low, high, ride } => (low, high, ride),
+                _ => (f64::NEG_INFINITY, f64::INFINITY, None),
+            };
             let comfortable = limits.comfortable(free_acceleration);
+            let target = ride.unwrap_or(comfortable);
             let change = max_jerk * step;
-            let smooth = comfortable.max(start.acceleration - change).min(start.acceleration + change);
+            let smooth = target.max(start.acceleration - change).min(start.acceleration + change);
             let chosen = smooth.max(low).min(high);
-            (chosen != free_acceleration).then_some((limits, chosen, chosen != comfortable))
+            (chosen != free_acceleration).then_some((limits, chosen, chosen != target))
         }
         Some(RuleInputs { limits, step, beta, .. }) => {
             let comfortable = limits.comfortable(free_acceleration);

@@ -102,6 +102,8 @@ pub const GAP_BAND: ParameterRange = ParameterRange::new("control.gapBand", 1e-5
 pub const PREVIEW_HORIZON: ParameterRange = ParameterRange::new("control.previewHorizon", 0.0, 5.0);
 /// Largest jerk of the predictive constraint layer (m/s^3).
 pub const MAX_JERK: ParameterRange = ParameterRange::new("control.maxJerk", 1e-3, 1e6);
+/// Natural frequency of the predictive layer's ride target (Hz): 0 is the LQR's comfort target.
+pub const RIDE_FREQUENCY: ParameterRange = ParameterRange::new("control.rideFrequency", 0.0, 20.0);
 /// PSD coefficient A_v (m^2 rad/m).
 pub const ROUGHNESS: ParameterRange = ParameterRange::new("track.roughness", 1e-15, 1e-2);
 /// PSD corner omega_r (rad/m).

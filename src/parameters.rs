@@ -98,6 +98,10 @@ pub struct ControlParameters {
     pub preview_horizon: f64,
     /// Largest rate of change of a mass's acceleration under the predictive layer (m/s^3).
     pub max_jerk: f64,
+    /// Natural frequency of the predictive layer's ride target (Hz): the mass approaches,
+    /// critically damped, the height the band ahead admits with the least excursion; 0 is the
+    /// LQR's comfort target (the paper's controller, clamped to a_max).
+    pub ride_frequency: f64,
 }
 
 /// Guide-rail irregularity (section 6, FRA class 6 PSD).
@@ -190,6 +194,8 @@ impl std::error::Error for ParameterError {}
 
 /// The default preview horizon of the predictive constraint layer (s).
 pub const PREVIEW_HORIZON: f64 = 0.4;
+/// The default natural frequency of the predictive layer's ride target (Hz).
+pub const RIDE_FREQUENCY: f64 = 0.8;
 /// Largest number of Galerkin modes accepted.
 pub const MAX_MODES: usize = 1024;
 /// Shortest rail wavelength accepted (m): bounds the profile's memory.
@@ -260,6 +266,7 @@ impl Parameters {
                 gap_band: 0.02,
                 preview_horizon: PREVIEW_HORIZON,
                 max_jerk: 40.0,
+                ride_frequency: RIDE_FREQUENCY,
             },
             track: TrackParameters {
                 irregularity: false,
@@ -397,6 +404,7 @@ impl Parameters {
             (ranges::GAP_BAND, c.gap_band),
             (ranges::PREVIEW_HORIZON, c.preview_horizon),
             (ranges::MAX_JERK, c.max_jerk),
+            (ranges::RIDE_FREQUENCY, c.ride_frequency),
             (ranges::ROUGHNESS, r.roughness),
             (ranges::LOW_CORNER, r.low_corner),
             (ranges::HIGH_CORNER, r.high_corner),

@@ -4,13 +4,23 @@
 //! peak acceleration (at least a_max) keeps its gap in the band to the horizon, are found as an
 //! interval (`viability`). The plan's moves stay within the reach of the jerk bound
 //! `control.maxJerk` (`viability::Reach`) unless that needs more than 1.2 times the least peak
-//! of an unbounded plan. The corrector then takes the comfort-limited free acceleration, moved
-//! by at most `control.maxJerk` dt from the last one, and clamped to that interval (the
-//! interval wins: it is the gap's safety). Where a new forecast moves the plan's moves out of
-//! the jerk bound's reach, the margins against forecast error yield for the step: the interval
-//! becomes what the bound reaches of the moves that keep the band less `BAND_MARGIN` at the
-//! same peak (or the nearest of them). A mass for which no plan exists up to the ceiling
-//! peak falls back to the reactive rule base for the step, and the step is counted.
+//! of an unbounded plan. The corrector then takes the ride target, moved by at most
+//! `control.maxJerk` dt from the last acceleration, and clamped to that interval (the interval
+//! wins: it is the gap's safety). Where a new forecast moves the plan's moves out of the jerk
+//! bound's reach, the margins against forecast error yield for the step: the interval becomes
+//! what the bound reaches of the moves that keep the band less `BAND_MARGIN` at the same peak
+//! (or the nearest of them). A mass for which no plan exists up to the ceiling peak falls back
+//! to the reactive rule base for the step, and the step is counted.
+//!
+//! The ride target is a comfort objective over the horizon: rest at the height the band ahead
+//! admits with the least excursion (`ride_target`), approached critically damped at
+//! `control.rideFrequency`. The LQR's own target, the nominal gap, follows the guideway, and
+//! where the guideway swings nearly the band's width (a bridge vibrating under the train) a
+//! mass that follows it spends its acceleration on motion the band did not ask for; the bound
+//! of section 6.5 rides nearly still through it. `control.rideFrequency` = 0 takes the LQR's
+//! comfort target (clamped to a_max) instead. The plan covers the approach and the exit within
+//! a horizon of the span's ends; past the exit the mass returns to the LQR's target at the
+//! jerk bound.
 //!
 //! The band is shrunk ahead by the forecast's expected error: the unknown future of the ground
 //! motion makes the forecast drift like an unknown constant acceleration of the guideway, so the
@@ -45,10 +55,21 @@ const CEILING: f64 = 50.0;
 /// What the layer says for one mass in a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Plan {
-    /// No plan this step (no bridge within the horizon): the reactive rule base applies.
+    /// No plan this step (the bridge is not yet within the horizon): the reactive rule base
+    /// applies.
     Reactive,
-    /// The accelerations (m/s^2) the mass may take, [low, high].
-    Moves(f64, f64),
+    /// The accelerations (m/s^2) the mass may take, and the ride target (m/s^2; None: the
+    /// LQR's comfort target).
+    Moves {
+        /// Lowest admissible acceleration (m/s^2).
+        low: f64,
+        /// Highest admissible acceleration (m/s^2).
+        high: f64,
+        /// The ride target (m/s^2), None with `control.rideFrequency` = 0.
+        ride: Option<f64>,
+    },
+    /// Past the bridge and its horizon: the LQR's comfort target, reached at the jerk bound.
+    Release,
     /// No plan up to the ceiling: the reactive rule base applies, and the step is counted.
     Failed,
 }
@@ -100,12 +121,26 @@ fn fill_tube(tube: &mut [Corridor], heights: &[f64], halves: &[f64]) {
     }
 }
 
-/// The rates at the horizon from which a mass can still stop, relative to the guideway's
-/// `final_rate`, with `peak` inside what is left of the band there (`half`): beyond the horizon
-/// the gap must stay in the band too.
+/// The rates at the horizon from which a mass can still stop, with `peak` inside what is left
+/// of the band there (`half`), relative to a guideway that goes on at its `final_rate` or one
+/// that stops: beyond the horizon the gap must stay in the band too, and a bridge's guideway,
+/// bounded, turns (it does not keep the rate it has at the horizon).
 fn stoppable_rates(final_rate: f64, peak: f64, half: f64) -> (f64, f64) {
     let spare = (peak * half).sqrt();
-    (final_rate - spare, final_rate + spare)
+    (final_rate.min(0.0) - spare, final_rate.max(0.0) + spare)
+}
+
+/// The ride target (m/s^2) of a mass at `(height, rate)`: a critically damped approach, at
+/// `frequency` (Hz), of rest at the height the `tube` admits with the least excursion, the
+/// middle of [highest lower edge, lowest upper edge] (inside every knot's band if the band ahead
+/// admits a still mass; else the height that leaves it least); clamped to +-`a_max`.
+fn ride_target(tube: &[Corridor], (height, rate): (f64, f64), frequency: f64, a_max: f64) -> f64 {
+    let (lowest, highest) = tube
+        .iter()
+        .fold((f64::NEG_INFINITY, f64::INFINITY), |(lo, hi), c| (lo.max(c.lower), hi.min(c.upper)));
+    let still = 0.5 * (lowest + highest);
+    let omega = 2.0 * std::f64::consts::PI * frequency;
+    (-omega * omega * (height - still) - 2.0 * omega * rate).clamp(-a_max, a_max)
 }
 
 impl Simulation {
@@ -116,10 +151,14 @@ impl Simulation {
         let (speed, span) = (p.train.speed, self.beam.span);
         let horizon = layer.forecast.knot() * PREVIEW_KNOTS as f64;
         let front = p.train.speed * (t - p.train.entry_time);
-        // Only a mass on the span or reaching it within the horizon has a plan.
-        let planned = |x: f64| x + speed * horizon >= 0.0 && x <= span;
+        // A mass on the span or within the horizon of its ends has a plan; one that has left
+        // them behind returns to the LQR's comfort target at the jerk bound.
+        let planned = |x: f64| x + speed * horizon >= 0.0 && x <= span + speed * horizon;
+        let unplanned = |x: f64| if x > span { Plan::Release } else { Plan::Reactive };
         if !self.offsets.iter().any(|offset| planned(front - offset)) {
-            layer.plans.iter_mut().for_each(|plan| *plan = Plan::Reactive);
+            for (plan, offset) in layer.plans.iter_mut().zip(&self.offsets) {
+                *plan = unplanned(front - offset);
+            }
             self.preview = Some(layer);
             return;
         }
@@ -138,6 +177,7 @@ impl Simulation {
             |x| profile.at(x),
         );
         let (a_max, band) = (p.control.max_acceleration, p.control.gap_band);
+        let ride_frequency = p.control.ride_frequency;
         let activity = libm::exp(-ground.at_rest_for(t) / REST_FADE);
         let knot = layer.forecast.knot();
         for (j, half) in layer.half_bands.iter_mut().enumerate() {
@@ -147,7 +187,7 @@ impl Simulation {
         for k in 0..self.offsets.len() {
             let x = layer.loads[k].position;
             if !planned(x) {
-                layer.plans[k] = Plan::Reactive;
+                layer.plans[k] = unplanned(x);
                 continue;
             }
             fill_tube(&mut layer.tube, layer.forecast.heights(k), &layer.half_bands);
@@ -176,10 +216,12 @@ impl Simulation {
                 layer.plans[k] = Plan::Failed;
                 continue;
             };
+            let ride = (ride_frequency > 0.0)
+                .then(|| ride_target(&layer.tube, (s.displacement, s.velocity), ride_frequency, a_max));
             let change = reach.jerk * self.step;
             let (near_low, near_high) = (reach.now - change, reach.now + change);
             if high >= near_low && low <= near_high {
-                layer.plans[k] = Plan::Moves(low, high);
+                layer.plans[k] = Plan::Moves { low, high, ride };
                 continue;
             }
             // The plan's moves are out of the jerk bound's reach (a new forecast moved them): the
@@ -189,13 +231,54 @@ impl Simulation {
             let half = band * (1.0 - BAND_MARGIN);
             fill_tube(&mut layer.tube, layer.forecast.heights(k), &[half; PREVIEW_KNOTS]);
             let band_rates = stoppable_rates(final_rate, peak, half);
-            layer.plans[k] = match kernel.first_moves(start, &layer.tube, band_rates, peak, ANY_MOVE) {
+            let (low, high) = match kernel.first_moves(start, &layer.tube, band_rates, peak, ANY_MOVE) {
                 Some((wide_low, wide_high)) => {
-                    Plan::Moves(near_low.clamp(wide_low, wide_high), near_high.clamp(wide_low, wide_high))
+                    (near_low.clamp(wide_low, wide_high), near_high.clamp(wide_low, wide_high))
                 }
-                None => Plan::Moves(low, high),
+                None => (low, high),
             };
+            layer.plans[k] = Plan::Moves { low, high, ride };
         }
         self.preview = Some(layer);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tube(bands: &[(f64, f64)]) -> Vec<Corridor> {
+        bands.iter().map(|&(lower, upper)| Corridor { lower, upper }).collect()
+    }
+
+    #[test]
+    fn the_ride_target_rests_where_every_knot_of_the_band_admits_a_still_mass() {
+        // The band swings from [-0.03, 0.01] to [-0.01, 0.03]: a still mass fits in [-0.01, 0.01]
+        // and its middle, 0, is where the target rests; above it the target pulls down by
+        // omega^2 times the offset, and a rate is damped at 2 omega.
+        let band = tube(&[(-0.03, 0.01), (-0.02, 0.02), (-0.01, 0.03), (-0.02, 0.02)]);
+        let omega = 2.0 * std::f64::consts::PI * 0.8;
+        assert_eq!(ride_target(&band, (0.0, 0.0), 0.8, 0.5), 0.0);
+        let above = ride_target(&band, (0.004, 0.0), 0.8, 0.5);
+        assert!((above + omega * omega * 0.004).abs() < 1e-12, "{above}");
+        let rising = ride_target(&band, (0.0, 0.01), 0.8, 0.5);
+        assert!((rising + 2.0 * omega * 0.01).abs() < 1e-12, "{rising}");
+        assert_eq!(ride_target(&band, (0.2, 0.0), 0.8, 0.5), -0.5, "clamped to a_max");
+    }
+
+    #[test]
+    fn where_the_band_swings_wider_than_itself_the_ride_target_rests_in_the_middle_of_the_swing() {
+        // Highest lower edge 0.01, lowest upper edge -0.01: no still mass keeps the band, and the
+        // height that leaves it least is their middle, 0.
+        let band = tube(&[(-0.03, -0.01), (0.01, 0.05)]);
+        assert_eq!(ride_target(&band, (0.0, 0.0), 1.0, 0.5), 0.0);
+        assert!(ride_target(&band, (-0.001, 0.0), 1.0, 0.5) > 0.0);
+    }
+
+    #[test]
+    fn the_horizon_may_end_at_the_guideway_rate_or_at_rest() {
+        let spare = (0.5f64 * 0.01).sqrt();
+        assert_eq!(stoppable_rates(0.3, 0.5, 0.01), (-spare, 0.3 + spare));
+        assert_eq!(stoppable_rates(-0.3, 0.5, 0.01), (-0.3 - spare, spare));
     }
 }

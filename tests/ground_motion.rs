@@ -187,15 +187,27 @@ fn the_inputs_rest_is_tracked_through_held_values_rates_and_reverts() {
 #[test]
 fn with_the_ground_at_rest_the_predictive_layer_keeps_only_the_margin_between_knots() {
     // The margin against the ground's unknown future fades once the inputs rest: on a crossing
-    // with the ground still the band (dh = 0.02 m) is never approached (0.142-0.167 m), and the
-    // predictive rule base gives the free run's maxima bit for bit.
+    // with the ground still the band (dh = 0.02 m) is never approached by the free run
+    // (0.142-0.167 m), and the predictive rule base with the LQR's comfort target
+    // (control.rideFrequency = 0) gives the free run's maxima bit for bit. With the default ride
+    // target the masses use the band to ride stiller than the free run, and hold it.
     let mut free = Parameters::mg1();
     free.train.entry_time = 0.5;
-    let mut layer = free.clone();
-    layer.control.constraints = true;
-    let (free, layer) = (crossing(&free, &still, 0.0).unwrap(), crossing(&layer, &still, 0.0).unwrap());
-    let (a, b) = (&free.state().maxima, &layer.state().maxima);
-    println!("a_v,max free {} predictive {}", a.max_acceleration, b.max_acceleration);
+    let mut lqr_target = free.clone();
+    lqr_target.control.constraints = true;
+    lqr_target.control.ride_frequency = 0.0;
+    let mut ride = lqr_target.clone();
+    ride.control.ride_frequency = maglev_bridge::parameters::RIDE_FREQUENCY;
+    let run = |p: &Parameters| crossing(p, &still, 0.0).unwrap();
+    let (free, lqr_target, ride) = (run(&free), run(&lqr_target), run(&ride));
+    let (a, b, c) = (&free.state().maxima, &lqr_target.state().maxima, &ride.state().maxima);
+    println!(
+        "a_v,max free {} predictive {} with the ride target {} (gap {}-{} m)",
+        a.max_acceleration, b.max_acceleration, c.max_acceleration, c.min_gap, c.max_gap
+    );
     assert!(a.max_acceleration == b.max_acceleration && a.min_gap == b.min_gap && a.max_gap == b.max_gap);
-    assert_eq!(layer.state().exceedances.iter().sum::<u64>(), 0);
+    assert_eq!(lqr_target.state().exceedances.iter().sum::<u64>(), 0);
+    assert!(c.max_acceleration < 0.5 * a.max_acceleration);
+    assert!(c.min_gap >= 0.13 && c.max_gap <= 0.17);
+    assert_eq!(ride.state().exceedances.iter().sum::<u64>(), 0);
 }

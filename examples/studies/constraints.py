@@ -2,8 +2,9 @@
 at wave speeds 1000 and 500 m/s (Figs 10, 13-15) and the split of the control effort between
 the actuator and the voltage regulation (Fig. 16).
 
-Same ground input, entry and window as seismic.py (its ground options apply). The FMU's rule
-base keeps the gap inside [h0 - dh, h0 + dh]; when the gap and the acceleration limit cannot
+Same ground input, entry and window as seismic.py (its ground options apply). Each wave speed
+runs twice: with the FMU's default, the predictive layer ("constraints"), and with the paper's
+rule base alone ("reactive", control.previewHorizon = 0). The FMU's rule base keeps the gap inside [h0 - dh, h0 + dh]; when the gap and the acceleration limit cannot
 both hold (rule 4) the gap wins and the mass-steps beyond a_max are counted
 (train.accelerationExceedances). Fig. 16: Delta F_max / p0 = max |f| / p0
 (train.maxActuatorEffort) and Delta G_max / p0 = max |G - p0| / p0 (train.maxLevitationEffort).
@@ -28,11 +29,18 @@ from maglev_tools.studies import (G, RESULT_HEADER, VEHICLES, Ground, Study, add
 NAME = "constraints"
 A_MAX, DH = 0.5, 0.02
 RULES = {"control.constraints": True, "control.maxAcceleration": A_MAX, "control.gapBand": DH}
+# "constraints": the FMU's default, the rule base with the predictive layer; "reactive": the
+# paper's rule base alone (control.previewHorizon = 0), whose trends Figs 13-16 show.
+REACTIVE = {**RULES, "control.previewHorizon": 0.0}
 CONFIGS = {
     "w/o constraints c=1000": ({"ground.waveSpeed": 1000.0}, True),
     "constraints c=1000": ({**RULES, "ground.waveSpeed": 1000.0}, True),
     "constraints c=500": ({**RULES, "ground.waveSpeed": 500.0}, True),
+    "reactive c=1000": ({**REACTIVE, "ground.waveSpeed": 1000.0}, True),
+    "reactive c=500": ({**REACTIVE, "ground.waveSpeed": 500.0}, True),
 }
+CONSTRAINED = [label for label in CONFIGS if not label.startswith("w/o")]
+STYLES = ("-", "--", ":", "-.", (0, (1, 3)))
 LAST_MASS_HISTORY = ("gap", "acceleration", "actuatorForce", "levitationForce", "rule", "position")
 
 
@@ -71,10 +79,10 @@ def main(argv=None):
 
     def sweep_plot(quantity, ylabel, title, filename, extra_lines=()):
         fig, ax = plt.subplots(figsize=(8, 5.5))
-        for label, style in zip(CONFIGS, ("-", "--", ":")):
+        for label, style in zip(CONFIGS, STYLES):
             for name, marker in (("MG-1", "o"), ("MG-2", "s")):
                 s, v = series(sweep, label, name, quantity)
-                ax.plot(s, v, style, marker=marker, ms=3, label=f"{name}, {label}")
+                ax.plot(s, v, linestyle=style, marker=marker, ms=3, label=f"{name}, {label}")
         for y, text in extra_lines:
             ax.axhline(y, color="k", lw=0.8, ls="-.", label=text)
         for v in (v1, v2):
@@ -92,7 +100,7 @@ def main(argv=None):
     fig, axes = plt.subplots(1, 2, figsize=(10, 5.5), sharey=False)
     for ax, (name, number) in zip(axes, (("MG-1", 13), ("MG-2", 14))):
         h0 = VEHICLES[name]["vehicle.nominalGap"]
-        for label, color in zip(CONFIGS, ("tab:red", "tab:blue", "tab:green")):
+        for label, color in zip(CONFIGS, ("tab:red", "tab:blue", "tab:green", "tab:purple", "tab:olive")):
             s, hi = series(sweep, label, name, "train.maxGap")
             _, lo = series(sweep, label, name, "train.minGap")
             ax.plot(s, hi, "-", color=color, marker="^", ms=3, label=f"upper, {label}")
@@ -109,12 +117,12 @@ def main(argv=None):
                "fig15_control_effort_constraints.png")
     p0 = 20000 * G
     fig, ax = plt.subplots(figsize=(8, 5.5))
-    for label, style in zip(CONFIGS, ("-", "--", ":")):
-        if not label.startswith("constraints"):
+    for label, style in zip(CONFIGS, STYLES):
+        if label not in CONSTRAINED:
             continue
         for name, marker in (("MG-1", "o"), ("MG-2", "s")):
             s, fc = series(sweep, label, name, "train.maxConstraintForce")
-            ax.plot(s, fc / p0, style, marker=marker, ms=3, label=f"{name}, {label}")
+            ax.plot(s, fc / p0, linestyle=style, marker=marker, ms=3, label=f"{name}, {label}")
     for v in (v1, v2):
         ax.axvline(v, color="grey", ls="--", lw=0.6)
     ax.set_xlabel("speed (km/h)")
@@ -181,7 +189,7 @@ def main(argv=None):
     study.summary.update(summary)
     print(f"Constraint rule base (section 6.5): a_max = {A_MAX} m/s2, dh = {DH} m")
     for name in VEHICLES:
-        for label in ("constraints c=1000", "constraints c=500"):
+        for label in CONSTRAINED:
             q = summary[name][label]
             print(f"  {name}, {label}: gap {q['min_gap']:.4f}..{q['max_gap']:.4f} m, a_v,max up to {q['peak_av_max']:.2f} m/s2 "
                   f"({q['max_exceedances']:.0f} mass-steps beyond a_max at worst), F_max/p0 up to {q['max_control_effort']:.3f}, "

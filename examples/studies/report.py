@@ -244,28 +244,34 @@ def write_report(out):
     if t:
         md.append("## Section 6.5: constraint rule base (a_max = 0.5 m/s^2, dh = 0.02 m; Figs 10, 13-16)\n")
         rows = []
+        controllers = {"constraints": "predictive (default)", "reactive": "reactive (the paper's)"}
         for name in ("MG-1", "MG-2"):
-            for label in ("constraints c=1000", "constraints c=500"):
+            for label in ("reactive c=1000", "reactive c=500", "constraints c=1000", "constraints c=500"):
                 q = t[name][label]
-                rows.append([name, label.replace("constraints ", ""), f"{q['min_gap']:.4f}..{q['max_gap']:.4f}",
+                controller, wave = label.split(" ")
+                rows.append([name, controllers[controller], wave, f"{q['min_gap']:.4f}..{q['max_gap']:.4f}",
                              f"{q['min_av_max']:.2f}..{q['peak_av_max']:.2f}", f"{q['max_exceedances']:.0f}",
                              f"{q['max_control_effort']:.3f}",
                              f"{q['mean_effort_below_vres2']:.3f} / {q['mean_effort_above_vres2']:.3f}"
                              if q['mean_effort_above_vres2'] is not None and q['mean_effort_below_vres2'] is not None else "-",
                              f"{q['max_actuator_effort']:.3f} / {q['max_levitation_effort']:.3f}",
                              f"{100 * q['actuator_dominates_share']:.0f}%"])
-        md.append(table(["vehicle", "wave speed", "gap range (m) (paper: within h0 ± 0.02)",
+        md.append(table(["vehicle", "rule base", "wave speed", "gap range (m) (paper: within h0 ± 0.02)",
                          "a_v,max (m/s^2) (paper: <= 0.5)", "most mass-steps beyond a_max",
                          "F_max/p0 max", "mean F_max/p0 below / above v_res2 (paper: decays above 245)",
                          "max ΔF/p0 / ΔG/p0", "speeds where actuator > regulation (paper: actuator dominates)"], rows))
-        md.append("\nAgreement: the rule base holds every gap inside the band, needs far larger control efforts "
-                  "than the unconstrained controller, more at c = 500 m/s than at 1000 m/s, and the actuator "
-                  "(ΔF) carries most of it, the voltage regulation (ΔG) little - the paper's Fig. 16 and "
-                  "conclusion 5. F_max/p0 is identically a_v,max / g (see the next section); Fig. 15 is drawn with "
-                  "the constraint force F_c / p0 as well. Differences: (1) the paper reports both limits met; here the gap band and "
-                  "|a| <= 0.5 m/s^2 cannot both hold when the seismic gap motion is fast (rule 4), the FMU lets "
-                  "the gap win (docs/INTERPRETATION.md asks for a stable rule base that keeps the gap in band) and "
-                  "counts the exceedances, so a_v,max rises to several m/s^2 while the band is met; (2) the "
+        md.append("\nAgreement: the paper's rule base (reactive, `control.previewHorizon` = 0) holds every gap "
+                  "inside the band, needs far larger control efforts than the unconstrained controller, more at "
+                  "c = 500 m/s than at 1000 m/s, and the actuator (ΔF) carries most of it, the voltage regulation "
+                  "(ΔG) little - the paper's Fig. 16 and conclusion 5. F_max/p0 is identically a_v,max / g (see the "
+                  "next section); Fig. 15 is drawn with the constraint force F_c / p0 as well. With the predictive "
+                  "layer (the FMU's default; next section) the band is held with a fraction of the reactive effort, "
+                  "at c = 1000 m/s about the unconstrained controller's: the paper's 'larger control efforts' is "
+                  "the price of a rule base that sees only the present gap, not of holding the band. Differences: "
+                  "(1) the paper reports both limits met; here the gap band and |a| <= 0.5 m/s^2 cannot both hold "
+                  "when the seismic gap motion is fast (rule 4), the FMU lets the gap win (docs/INTERPRETATION.md "
+                  "asks for a stable rule base that keeps the gap in band) and counts the exceedances, so a_v,max "
+                  "rises above a_max while the band is met, far above it with the reactive rule base; (2) the "
                   "control effort does not decay above 245 km/h: the constraint force is set by how fast the gap "
                   "must be stopped at a band edge, which grows with the ground-driven gap rate rather than with "
                   "the bridge's feedback, which is what the paper invokes for its decay.\n")
@@ -300,15 +306,22 @@ def write_report(out):
                   "an edge. The predictive layer (`control.previewHorizon` = 0.4 s, src/preview.rs) forecasts "
                   "the guideway under each mass from the model's own state (the beam's modes, the loads, the "
                   "towers: the right one known for L/c ahead by the wave passage, the left one extrapolated "
-                  "to second order from its last input pieces) and takes the comfort target, jerk-limited, inside the interval of "
+                  "to second order from its last input pieces) and takes its ride target, jerk-limited, inside the interval of "
                   "first moves from which a motion of the least peak acceleration keeps the band to the "
-                  "horizon. It holds the band with a fraction of the reactive peak and jerk, and stays above "
-                  "the bound by the ratio in the last column: the bound knows the future ground motion, the "
-                  "forecast only extrapolates it, and a receding-horizon plan is myopic (BENCHMARKS.md "
-                  "section 8). Where the bridge vibrates freely under still ground (the pulse ending at the "
-                  "entry) the forecast is close and the margins fade, yet the ratio is largest: the comfort "
-                  "target the layer keeps wherever the band allows is the LQR's, which tracks the nominal gap "
-                  "and so follows the guideway's oscillation, while the bound rides nearly still through it. "
+                  "horizon. The ride target (`control.rideFrequency` = 0.8 Hz) is rest at the height the band "
+                  "ahead admits with the least excursion: the LQR's own target, the nominal gap, follows the "
+                  "guideway, and where the guideway swings nearly the band's width that motion costs "
+                  "acceleration the band does not ask for (`control.rideFrequency` = 0 takes the LQR's target: "
+                  "BENCHMARKS.md section 8 gives both). It holds the band with a fraction of the reactive peak "
+                  "and jerk, and stays above the bound by the ratio in the last column. Most of that ratio is "
+                  "the horizon's: the bound knows the whole crossing, the layer 0.4 s of it, and a "
+                  "receding-horizon plan given the exact guideway 0.4 s ahead (an LP every 5 ms: the least "
+                  "peak, then the least total acceleration) still needs some 85 % of the layer's peak on the "
+                  "150 and 218 km/h rows (BENCHMARKS.md section 8). Where the bridge vibrates freely under still ground "
+                  "(the pulse ending at the entry) that exact plan does much better than the layer: the first "
+                  "mass, entering as the pulse ends, meets a guideway swinging nearly the band's width, where "
+                  "the layer's 25 ms knots and its ride target cost what 5 ms moves and a least-total "
+                  "objective do not. "
                   "The on-board knowledge of the bridge's state it assumes is an idealisation "
                   "(docs/INTERPRETATION.md).\n")
     t = s["converged"]

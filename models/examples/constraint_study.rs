@@ -3,7 +3,8 @@
 //!
 //! Usage: `cargo run --release -p maglev_models --example constraint_study -- [options]`
 //! with `speed=218 c=1000 band=0.02 amax=0.5 rules=1 ground=tap017|pulse|still
-//! dt=0.005 comm=0.005 held=0 preview=0 jerk=40 guideway=FILE`. Prints a_v,max, the gap range, the peak jerk (largest
+//! dt=0.005 comm=0.005 held=0 preview=0 jerk=40 ride=0.8 shift=0 guideway=FILE` (`shift`: the
+//! pulse's start after the entry, s; `jerk` and `ride` default to the model's). Prints a_v,max, the gap range, the peak jerk (largest
 //! |a(t + dt) - a(t)| / dt of any mass on the grid in the crossing window) and the exceedances;
 //! `guideway=FILE` writes the guideway height under each mass, z_k = y_k - (h_k - h0), at every
 //! grid node of the crossing window (the input of `maglev_tools.lp_bound`).
@@ -27,7 +28,12 @@ fn main() {
     p.control.constraints = num("rules", "1") != 0.0;
     p.solver.time_step = num("dt", "0.005");
     p.control.preview_horizon = num("preview", "0");
-    p.control.max_jerk = num("jerk", "40");
+    if let Some(jerk) = options.get("jerk") {
+        p.control.max_jerk = jerk.parse().expect("a number");
+    }
+    if let Some(ride) = options.get("ride") {
+        p.control.ride_frequency = ride.parse().expect("a number");
+    }
     p.bridge.modes = num("modes", "16") as usize;
     let ground = get("ground", "tap017");
     let held = num("held", "0") != 0.0;
@@ -39,11 +45,12 @@ fn main() {
     } else {
         None
     };
+    let begin = entry + num("shift", "0");
     let signal = |t: f64| -> f64 {
         match (&record, ground.as_str()) {
             (Some(r), _) => r.at(t),
-            (None, "pulse") if (entry..entry + 1.0).contains(&t) => {
-                0.05 * (1.0 - (2.0 * std::f64::consts::PI * (t - entry)).cos())
+            (None, "pulse") if (begin..begin + 1.0).contains(&t) => {
+                0.05 * (1.0 - (2.0 * std::f64::consts::PI * (t - begin)).cos())
             }
             _ => 0.0,
         }

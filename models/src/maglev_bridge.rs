@@ -70,8 +70,9 @@ pub const SCENARIO_ENTRY_TIME: f64 = 0.5;
 /// exceedance time, control.gapBrakingAcceleration removed, on one branch, and the filters of the
 /// reported quantities and `solver.exactBeam` on another; 4: both; 5: the predictive
 /// constraint layer's parameters and its count of plans that failed; 6: the first-order hold of
-/// inputs given without their derivative, and since when the tower inputs rest).
-const STATE_VERSION: u32 = 6;
+/// inputs given without their derivative, and since when the tower inputs rest; 7: the predictive
+/// layer's ride target).
+const STATE_VERSION: u32 = 7;
 
 /// The default scenario's parameters: MG-1 at v_res,1, wave speed 1000 m/s, wave passage.
 pub fn scenario() -> Parameters {
@@ -447,6 +448,12 @@ fn controller_parameters(t: &mut TableBuilder) {
         si::M_PER_S3,
         "Largest rate of change of a mass's acceleration under the predictive layer (the plan's safety wins)",
         (|p| p.control.max_jerk, |p, v| p.control.max_jerk = v),
+    );
+    t.real(
+        ranges::RIDE_FREQUENCY,
+        si::HZ,
+        "Natural frequency of the predictive layer's ride target: rest at the height the band ahead admits with the least excursion (0: the LQR's comfort target)",
+        (|p| p.control.ride_frequency, |p, v| p.control.ride_frequency = v),
     );
 }
 

@@ -113,26 +113,37 @@ fn the_paper_band_is_held_and_every_mass_returns_to_rule_1() {
 #[test]
 fn the_predictive_layer_holds_its_jerk_bound() {
     // The largest |a(t + 5 ms) - a(t)| / 5 ms of any mass in the crossing window (the issue
-    // asks for 50 m/s^3; the reactive rule base gives 493). Where a new forecast moves the
-    // plan's moves out of the bound's reach, the margins of the band yield for the step and the
-    // bound holds; before that rule the row gave 51.1 m/s^3.
+    // asks for 50 m/s^3; the reactive rule base gives 493), with the default bound and with one
+    // tight enough to bind (then reached). Where a new forecast moves the plan's moves out of
+    // the bound's reach, the margins of the band yield for the step and the bound holds.
     let r = record();
-    let p = demo(0.02, PREDICTIVE);
-    let (sim, history) = run(&p, &r);
-    let k = sim.mass_count();
-    let (t0, t1) = p.crossing_window();
-    let steps = history.len() / k;
-    let mut jerk = 0.0f64;
-    for n in 1..steps {
-        let t = (n + 1) as f64 * 0.005;
-        if t > t0 + 0.005 && t <= t1 {
-            for j in 0..k {
-                jerk = jerk.max((history[n * k + j].0 - history[(n - 1) * k + j].0).abs() / 0.005);
+    for max_jerk in [maglev_bridge::Parameters::mg1().control.max_jerk, 15.0] {
+        let mut p = demo(0.02, PREDICTIVE);
+        p.control.max_jerk = max_jerk;
+        let (sim, history) = run(&p, &r);
+        let k = sim.mass_count();
+        let (t0, t1) = p.crossing_window();
+        let steps = history.len() / k;
+        let mut jerk = 0.0f64;
+        for n in 1..steps {
+            let t = (n + 1) as f64 * 0.005;
+            if t > t0 + 0.005 && t <= t1 {
+                for j in 0..k {
+                    jerk = jerk.max((history[n * k + j].0 - history[(n - 1) * k + j].0).abs() / 0.005);
+                }
             }
         }
+        let m = &sim.state().maxima;
+        println!(
+            "predictive, dh = 0.02 m, control.maxJerk {max_jerk}: peak jerk {jerk:.1} m/s^3, a_v,max {:.4} m/s^2",
+            m.max_acceleration
+        );
+        assert!(jerk <= max_jerk * (1.0 + 1e-6), "{jerk}");
+        assert!(m.min_gap >= 0.13 - 1e-6 && m.max_gap <= 0.17 + 1e-6);
+        if max_jerk < 20.0 {
+            assert!(jerk >= 0.9 * max_jerk, "the tight bound binds: {jerk}");
+        }
     }
-    println!("predictive, dh = 0.02 m: peak jerk {jerk:.1} m/s^3 (control.maxJerk {})", p.control.max_jerk);
-    assert!(jerk >= p.control.max_jerk * 0.9 && jerk <= p.control.max_jerk * (1.0 + 1e-6), "{jerk}");
 }
 
 #[test]

@@ -96,16 +96,22 @@ def test_seismic_inputs_amplify_the_crossing(studies):
 
 
 def test_the_constraint_rule_base_holds_the_band(studies):
+    # The paper's rule base (reactive) holds the band at the price of larger control efforts
+    # (Fig. 15, conclusion 5); the predictive layer (the default) holds it with a fraction of them.
     t = studies[1]["constraints"]
     for name, h0 in (("MG-1", 0.15), ("MG-2", 0.10)):
         free = t[name]["w/o constraints c=1000"]
-        for label in ("constraints c=1000", "constraints c=500"):
-            q = t[name][label]
-            assert q["min_gap"] >= h0 - 0.02 - 1e-6 and q["max_gap"] <= h0 + 0.02 + 1e-6
-            assert q["max_control_effort"] > free["max_control_effort"]
-            assert q["actuator_dominates_share"] == 1.0
+        for c in ("c=1000", "c=500"):
+            reactive, predictive = t[name][f"reactive {c}"], t[name][f"constraints {c}"]
+            for q in (reactive, predictive):
+                assert q["min_gap"] >= h0 - 0.02 - 1e-6 and q["max_gap"] <= h0 + 0.02 + 1e-6
+                assert q["actuator_dominates_share"] == 1.0 and q["max_constraint_force_p0"] > 0.0
+            assert reactive["max_control_effort"] > free["max_control_effort"]
+            assert predictive["max_control_effort"] < 0.5 * reactive["max_control_effort"]
         assert free["min_gap"] < h0 - 0.02  # without the rule base the band is left
-        assert t[name]["constraints c=500"]["max_control_effort"] > t[name]["constraints c=1000"]["max_control_effort"]
+        for controller in ("reactive", "constraints"):
+            efforts = [t[name][f"{controller} {c}"]["max_control_effort"] for c in ("c=500", "c=1000")]
+            assert efforts[0] > efforts[1]
 
 
 def test_section_6_5_sets_the_rule_base_against_the_lp_bound(studies):
