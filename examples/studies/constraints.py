@@ -4,8 +4,9 @@ the actuator and the voltage regulation (Fig. 16).
 
 Same ground input, entry and window as seismic.py (its ground options apply). Each wave speed
 runs twice: with the FMU's default, the predictive layer ("constraints"), and with the paper's
-rule base alone ("reactive", control.previewHorizon = 0). The FMU's rule base keeps the gap inside [h0 - dh, h0 + dh]; when the gap and the acceleration limit cannot
-both hold (rule 4) the gap wins and the mass-steps beyond a_max are counted
+rule base alone ("reactive", control.previewHorizon = 0). The FMU's rule base keeps the gap
+inside [h0 - dh, h0 + dh]; when the gap and the acceleration limit cannot both hold (rule 4)
+the gap wins and the mass-steps beyond a_max are counted
 (train.accelerationExceedances). Fig. 16: Delta F_max / p0 = max |f| / p0
 (train.maxActuatorEffort) and Delta G_max / p0 = max |G - p0| / p0 (train.maxLevitationEffort).
 A history of the last mass at v_res1 shows the rules at work.

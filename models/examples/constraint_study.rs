@@ -4,8 +4,9 @@
 //! Usage: `cargo run --release -p maglev_models --example constraint_study -- [options]`
 //! with `speed=218 c=1000 band=0.02 amax=0.5 rules=1 ground=tap017|pulse|still
 //! dt=0.005 comm=0.005 held=0 preview=0 jerk=40 ride=0.8 shift=0 guideway=FILE` (`shift`: the
-//! pulse's start after the entry, s; `jerk` and `ride` default to the model's). Prints a_v,max, the gap range, the peak jerk (largest
-//! |a(t + dt) - a(t)| / dt of any mass on the grid in the crossing window) and the exceedances;
+//! pulse's start after the entry, s; `jerk` and `ride` default to the model's). Prints a_v,max,
+//! the gap range, the peak jerk (largest |a(t + dt) - a(t)| / dt of any mass on the grid in the
+//! crossing window) and the exceedances;
 //! `guideway=FILE` writes the guideway height under each mass, z_k = y_k - (h_k - h0), at every
 //! grid node of the crossing window (the input of `maglev_tools.lp_bound`).
 use maglev_bridge::{LinearInput, Parameters, Simulation};
