@@ -27,11 +27,18 @@ if __package__ in (None, ""):  # run as a script: the package is the folder abov
 from maglev_tools.lp_bound import at_rest_until_entry, read_guideway_csv  # noqa: E402
 
 
-def _window_program(m, dt):
-    """Equality rows of the window's unknowns (y_1..y_m, a_0..a_(m-1)): y_(k+1) - 2 y_k + y_(k-1)
-    - a_k dt^2 = (terms of the known y_0, y_-1), as a sparse matrix."""
+def _window_programs(m, dt):
+    """The constraint matrices of a window of m samples, for both stages: the equality rows in
+    the unknowns (y_1..y_m, a_0..a_(m-1), then A or s_0..s_(m-1)), y_(k+1) - 2 y_k + y_(k-1) -
+    a_k dt^2 = (terms of the known y_0, y_-1), and |a_k| <= A (stage 1) or |a_k| <= s_k (stage 2)."""
     second = diags([np.ones(m), -2.0 * np.ones(m - 1), np.ones(m - 2)], [0, -1, -2], shape=(m, m))
-    return bmat([[second, -dt * dt * eye(m)]]).tocsr()
+    kinematics = bmat([[second, -dt * dt * eye(m)]])
+    zeros, ones = np.zeros((m, m)), np.ones((m, 1))
+    peak = (bmat([[kinematics, np.zeros((m, 1))]]).tocsr(),
+            bmat([[zeros, eye(m), -ones], [zeros, -eye(m), -ones]]).tocsr())
+    total = (bmat([[kinematics, np.zeros((m, m))]]).tocsr(),
+             bmat([[zeros, eye(m), -eye(m)], [zeros, -eye(m), -eye(m)]]).tocsr())
+    return peak, total
 
 
 def receding_plan(z, dt, band, horizon, floor=0.0, rest=None):
@@ -53,28 +60,23 @@ def receding_plan(z, dt, band, horizon, floor=0.0, rest=None):
             y[i + 1] = 2.0 * y[i] - y[i - 1]
             continue
         if m not in programs:
-            programs[m] = _window_program(m, dt)
-        a_eq = programs[m]
+            programs[m] = _window_programs(m, dt)
+        (peak_eq, peak_ub), (total_eq, total_ub) = programs[m]
         b_eq = np.zeros(m)
         b_eq[0] = 2.0 * y[i] - y[i - 1]
         b_eq[1] = -y[i]
         heights = [(zj - band, zj + band) for zj in z[i + 1:i + 1 + m]]
-        # Stage 1: the least peak A over the window (unknowns y, a, A; |a_k| <= A).
-        a_ub = bmat([[np.zeros((m, m)), eye(m), -np.ones((m, 1))],
-                     [np.zeros((m, m)), -eye(m), -np.ones((m, 1))]]).tocsr()
+        # Stage 1: the least peak A over the window.
         cost = np.zeros(2 * m + 1)
         cost[-1] = 1.0
-        first = linprog(cost, A_ub=a_ub, b_ub=np.zeros(2 * m),
-                        A_eq=bmat([[a_eq, np.zeros((m, 1))]]).tocsr(), b_eq=b_eq,
+        first = linprog(cost, A_ub=peak_ub, b_ub=np.zeros(2 * m), A_eq=peak_eq, b_eq=b_eq,
                         bounds=heights + [(None, None)] * m + [(0.0, None)], method="highs")
         if first.status != 0:
             raise RuntimeError(f"no plan at sample {i}: {first.message}")
         cap = max(first.x[-1] * (1.0 + 1e-9) + 1e-12, floor)
-        # Stage 2: the least total acceleration within the cap (unknowns y, a, s; |a_k| <= s_k).
-        a_ub = bmat([[np.zeros((m, m)), eye(m), -eye(m)], [np.zeros((m, m)), -eye(m), -eye(m)]]).tocsr()
+        # Stage 2: the least total acceleration within the cap.
         cost = np.concatenate([np.zeros(2 * m), np.ones(m)])
-        second = linprog(cost, A_ub=a_ub, b_ub=np.zeros(2 * m),
-                         A_eq=bmat([[a_eq, np.zeros((m, m))]]).tocsr(), b_eq=b_eq,
+        second = linprog(cost, A_ub=total_ub, b_ub=np.zeros(2 * m), A_eq=total_eq, b_eq=b_eq,
                          bounds=heights + [(-cap, cap)] * m + [(0.0, None)] * m, method="highs")
         move = second.x[m] if second.status == 0 else first.x[m]
         accelerations[i] = move
