@@ -29,6 +29,11 @@
 //! as an acceleration exceedance. The PID state is never clamped, so there is no integrator to
 //! wind up: after an episode the acceleration returns to the comfort target at the jerk J and
 //! the LQR+PID loop takes over (rule 1).
+//!
+//! With the predictive layer (`preview`) the acceleration is the plan's, and the gap rule above
+//! stays as a backstop with an authority of five times B (or the plan's peak), reached at once:
+//! it binds only where the guideway strays from the layer's forecast so far that the gap would
+//! otherwise leave the band within a few steps.
 
 use crate::newmark::Kinematics;
 use crate::parameters::ControlParameters;
@@ -45,6 +50,11 @@ pub fn lqr_gains(mass: f64, state_weight: f64, control_weight: f64) -> (f64, f64
     let damping = (mass * (2.0 * stiffness + 1.0 / control_weight)).sqrt();
     (stiffness, damping)
 }
+
+/// The authority of the predictive layer's backstop, a multiple of the reactive rule's B: the
+/// stopping curve it holds is met only in the last steps before the gap would leave the band,
+/// where the guideway has strayed from the layer's forecast (BENCHMARKS.md section 8).
+const BACKSTOP_AUTHORITY: f64 = 5.0;
 
 /// Which rule of the rule base was active in the last step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -117,6 +127,13 @@ impl ConstraintLimits {
             braking,
             jerk: 2.0 * omega * braking,
         }
+    }
+
+    /// The backstop of the predictive layer for a plan of peak acceleration `peak`: the gap
+    /// rule with the authority max(`peak`, `BACKSTOP_AUTHORITY` B), reached at once (no ramp).
+    pub fn backstop(&self, peak: f64) -> Self {
+        let braking = peak.max(BACKSTOP_AUTHORITY * self.braking);
+        ConstraintLimits { braking, jerk: f64::INFINITY, ..*self }
     }
 
     /// Time B / J of the ramp from no braking to the authority B (s).
@@ -198,6 +215,17 @@ impl ConstraintLimits {
     }
 }
 
+/// The end-of-step gap of a mass of nominal gap `nominal` moving with `kinematics` over the
+/// guideway `guideway`.
+fn gap_forecast(kinematics: &Kinematics, guideway: GuidewayMotion, nominal: f64) -> GapForecast {
+    GapForecast {
+        gap0: nominal + kinematics.predictor.displacement - guideway.height,
+        gap_slope: kinematics.factors.displacement,
+        rate0: kinematics.predictor.velocity - guideway.rate,
+        rate_slope: kinematics.factors.velocity,
+    }
+}
+
 /// Larger real root of a2 x^2 + a1 x + a0 (a2 > 0), numerically stable.
 fn larger_root(a2: f64, a1: f64, a0: f64) -> f64 {
     let discriminant = (a1 * a1 - 4.0 * a2 * a0).max(0.0).sqrt();
@@ -265,30 +293,42 @@ pub(crate) fn correct_mass(
             step,
             plan: Some(plan @ (Plan::Moves { .. } | Plan::Release)),
             max_jerk,
-            ..
+            beta,
         }) => {
             // The predictive layer: the ride target (or the LQR's comfort target), reached at no
             // more than the jerk bound, inside the plan's admissible moves (which win over the
             // jerk bound: they are the gap's safety). Past the bridge, the comfort target alone.
-            let (low, high, ride) = match plan {
-                Plan::Moves { low, high, ride } => (low, high, ride),
-                _ => (f64::NEG_INFINITY, f64::INFINITY, None),
+            let (low, high, ride, peak) = match plan {
+                Plan::Moves { low, high, ride, peak } => (low, high, ride, peak),
+                _ => (f64::NEG_INFINITY, f64::INFINITY, None, limits.max_acceleration),
             };
             let comfortable = limits.comfortable(free_acceleration);
             let target = ride.unwrap_or(comfortable);
             let change = max_jerk * step;
             let smooth = target.max(start.acceleration - change).min(start.acceleration + change);
-            let chosen = smooth.max(low).min(high);
-            (chosen != free_acceleration).then_some((limits, chosen, chosen != target))
+            let mut chosen = smooth.max(low).min(high);
+            // The plan rests on a forecast. Where the guideway strays from it so far that the gap
+            // would end the step past the backstop's stopping curve, the gap rule with the
+            // backstop's authority takes the step (as the reactive rule does with its own).
+            let backstop = limits.backstop(peak);
+            let newmark = gap_forecast(&mass, guideway, gap);
+            let end =
+                (newmark.gap0 + newmark.gap_slope * chosen, newmark.rate0 + newmark.rate_slope * chosen);
+            let outside = end.0 > backstop.max_gap || end.0 < backstop.min_gap;
+            *gap_locked |= outside || backstop.violation_coming(end.0, end.1);
+            let mut gap_rule = chosen != target;
+            if *gap_locked {
+                kinematics = Kinematics::constant_acceleration(start.displacement, start.velocity, step);
+                let (low, high) = backstop.safe_accelerations(&gap_forecast(&kinematics, guideway, gap));
+                let mean = (1.0 - 2.0 * beta) * start.acceleration + 2.0 * beta * chosen;
+                chosen = mean.max(low).min(high);
+                gap_rule = true;
+            }
+            (chosen != free_acceleration).then_some((limits, chosen, gap_rule))
         }
         Some(RuleInputs { limits, step, beta, .. }) => {
             let comfortable = limits.comfortable(free_acceleration);
-            let forecast = |k: &Kinematics| GapForecast {
-                gap0: gap + k.predictor.displacement - guideway.height,
-                gap_slope: k.factors.displacement,
-                rate0: k.predictor.velocity - guideway.rate,
-                rate_slope: k.factors.velocity,
-            };
+            let forecast = |k: &Kinematics| gap_forecast(k, guideway, gap);
             let change = limits.jerk * step;
             let ramp = |a: f64| a.max(start.acceleration - change).min(start.acceleration + change);
             // In an episode (the step starts under rule 2 or 4) the acceleration returns to the

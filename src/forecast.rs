@@ -8,10 +8,12 @@
 //! loads at their positions then (they move at the train speed; what the controller will add
 //! is not known and is left out) and the support forcing of eq. (36) for the tower separation
 //! then. The separation ahead is what the tower inputs give (`TowerMotion::separation_forecast`):
-//! the left tower extrapolated to second order from its last input pieces, the right one, with
-//! wave passage, the left one's known past for the first L / c of the horizon. The cable's tension increment Delta T_s of the present
-//! separation is left out of the stiffness (its share of the tension is below 1e-3 for the
-//! paper's records). The guideway under a mass is u(x) - r(x) at its position at each knot.
+//! the left tower extrapolated to second order from its last input pieces (its acceleration
+//! fading, `ground_motion::ACCELERATION_MEMORY`), the right one, with wave passage, the left
+//! one's known past for the first L / c of the horizon. The cable's tension increment Delta T_s
+//! of the present separation is left out of the stiffness (its share of the tension is below
+//! 1e-3 for the paper's records). The guideway under a mass is u(x) - r(x) at its position at
+//! each knot.
 //!
 //! What the forecast knows (the beam's modal state, the tower inputs, the train's loads and
 //! positions, the rail) is an idealisation: a vehicle would have to estimate it from

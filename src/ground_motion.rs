@@ -14,6 +14,11 @@ use std::collections::VecDeque;
 
 /// A delayed time within this fraction of the lag (or a few ulps) of a piece boundary is at it.
 const BOUNDARY_TOLERANCE: f64 = 1e-9;
+/// How long the extrapolation of a tower holds on to the ground's present acceleration (s): it
+/// fades as e^(-e / T). Ground motion does not keep an acceleration over a horizon of 0.4 s (a
+/// 0.1 m pulse of 1 s, extrapolated at constant acceleration, put the guideway 0.09 m off at
+/// 0.4 s); the best of a sweep on the section 6.5 scenarios (BENCHMARKS.md section 8).
+const ACCELERATION_MEMORY: f64 = 0.5;
 
 /// One tower's input over the current interval: d(t) = value + rate (t - start).
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
@@ -150,9 +155,10 @@ impl TowerMotion {
     }
 
     /// The left tower's displacement `ahead` seconds after t extrapolated to second order
-    /// from what the inputs have given up to t (m): d + d' e + d'' e^2 / 2 from the start of
-    /// the current piece (e the time since), with d'' the change of rate between the last two
-    /// pieces. A held input (rate 0) has its rate and d'' from the differences of its last
+    /// from what the inputs have given up to t (m): d + d' e + d'' T (e - T (1 - e^(-e / T)))
+    /// from the start of the current piece (e the time since), the acceleration d'' (the change
+    /// of rate between the last two pieces) fading in T = `ACCELERATION_MEMORY` (d'' e^2 / 2
+    /// while e << T). A held input (rate 0) has its rate and d'' from the differences of its last
     /// three values, so that a forecast does not depend on how the importer feeds the input.
     /// Without a lag there is no history and the extrapolation is the current piece.
     pub fn left_extrapolated(&self, t: f64, ahead: f64) -> f64 {
@@ -177,7 +183,9 @@ impl TowerMotion {
             }
             (_, rate) => (rate, 0.0),
         };
-        self.left.value + rate * elapsed + 0.5 * acceleration * elapsed * elapsed
+        let memory = ACCELERATION_MEMORY;
+        let faded = memory * (elapsed - memory * (1.0 - libm::exp(-elapsed / memory)));
+        self.left.value + rate * elapsed + acceleration * faded
     }
 
     /// The tower separation `ahead` seconds after t as far as it is known at t (m): the right
@@ -259,5 +267,31 @@ mod tests {
             nanoseconds.forget_before(node);
         }
         assert!(differing_boundaries > 10, "the grids must differ somewhere: {differing_boundaries}");
+    }
+
+    /// A ramp is extrapolated exactly; a constant acceleration as a parabola over short leads,
+    /// and with its part fading at longer ones: at a lead of T, e^-1 T^2 d'' against T^2 d'' / 2.
+    #[test]
+    fn the_extrapolation_keeps_the_rate_and_lets_the_acceleration_fade() {
+        let (h, memory) = (0.005, ACCELERATION_MEMORY);
+        let mut ramp = TowerMotion::new(Some(0.08), 0.0);
+        let mut parabola = TowerMotion::new(Some(0.08), 0.0);
+        let d = |t: f64| 0.5 * 2.0 * t * t;
+        for k in 0..100u64 {
+            let t = k as f64 * h;
+            ramp.set_inputs(t, LinearInput { value: 0.3 * t, rate: 0.3 }, LinearInput::default());
+            let rate = (d(t + h) - d(t)) / h;
+            parabola.set_inputs(t, LinearInput { value: d(t), rate }, LinearInput::default());
+        }
+        let t = 99.0 * h;
+        for ahead in [0.0, 0.1, 0.4] {
+            assert!((ramp.left_extrapolated(t, ahead) - 0.3 * (t + ahead)).abs() < 1e-14);
+        }
+        // The pieces' rates are the chords' (2 t + h): the parabola of the pieces, d + d' e + e^2.
+        let along = |e: f64| d(t) + (2.0 * t + h) * e;
+        let short = parabola.left_extrapolated(t, 0.001) - along(0.001);
+        assert!((short - 0.001f64 * 0.001).abs() < 1e-3 * 0.001 * 0.001, "{short}");
+        let long = parabola.left_extrapolated(t, memory) - along(memory);
+        assert!((long - 2.0 * memory * memory * libm::exp(-1.0)).abs() < 1e-12, "{long}");
     }
 }

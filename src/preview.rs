@@ -1,16 +1,20 @@
 //! The predictive constraint layer (issue 13): at every internal step, the guideway ahead of
 //! each mass is forecast over `control.previewHorizon` from the model's own state
 //! (`forecast`), and the accelerations the mass may take now, so that a motion of the smallest
-//! peak acceleration (at least a_max) keeps its gap in the band to the horizon, are found as an
-//! interval (`viability`). The plan's moves stay within the reach of the jerk bound
-//! `control.maxJerk` (`viability::Reach`) unless that needs more than 1.2 times the least peak
-//! of an unbounded plan. The corrector then takes the ride target, moved by at most
+//! peak acceleration (at least a_max, below it under resting ground) keeps its gap in the band
+//! to the horizon, are found as an interval (`viability`). The plan's moves stay within the
+//! reach of the jerk bound `control.maxJerk` (`viability::Reach`) unless that needs more than
+//! 1.2 times the least peak of an unbounded plan. The corrector then takes the ride target, moved by at most
 //! `control.maxJerk` dt from the last acceleration, and clamped to that interval (the interval
 //! wins: it is the gap's safety). Where a new forecast moves the plan's moves out of the jerk
 //! bound's reach, the margins against forecast error yield for the step: the interval becomes
 //! what the bound reaches of the moves that keep the band less `BAND_MARGIN` at the same peak
 //! (or the nearest of them). A mass for which no plan exists up to the ceiling peak falls back
-//! to the reactive rule base for the step, and the step is counted.
+//! to the reactive rule base for the step, and the step is counted. The forecast can be wrong by
+//! more than its margins (strong shaking at 1-2 Hz, which no extrapolation of the towers sees
+//! coming): a backstop then holds the band in the corrector (`ConstraintLimits::backstop`), the
+//! reactive gap rule at several times its authority, which acts only in the last steps before
+//! the gap would leave the band.
 //!
 //! The ride target is a comfort objective over the horizon: rest at the height the band ahead
 //! admits with the least excursion (`ride_target`), approached critically damped at
@@ -25,10 +29,13 @@
 //! The band is shrunk ahead by the forecast's expected error: the unknown future of the ground
 //! motion makes the forecast drift like an unknown constant acceleration of the guideway, so the
 //! margin grows as tau^2 / 2 times `FORECAST_DRIFT`, from 4 % of the band (between knots) up to
-//! half the band (`margin`). That part follows the ground's recent activity: once the inputs
-//! whose future is unknown rest (`TowerMotion::at_rest_for`), it fades in `REST_FADE`, so that a
-//! bridge vibrating freely under still ground is met with the whole band less 4 %. The
-//! constants are the best of a sweep on the section 6.5 scenarios (BENCHMARKS.md section 8).
+//! 40 % of it (`margin`). That part follows the ground's recent activity: once the inputs whose
+//! future is unknown rest (`TowerMotion::at_rest_for`), it fades in `REST_FADE`, so that a
+//! bridge vibrating freely under still ground is met with the whole band less 4 %. The floor of
+//! the least peak follows it too: under resting ground, unless every move within a_max is
+//! certified admissible, the plan is the one of least peak from a fifth of a_max
+//! (`REST_RESERVE`), so that the horizon's next swing finds a reserve. The constants are the best of a sweep on the section 6.5 scenarios
+//! (BENCHMARKS.md section 8).
 
 use crate::forecast::{GuidewayForecast, MovingLoad};
 use crate::simulation::Simulation;
@@ -41,6 +48,10 @@ const FORECAST_DRIFT: f64 = 0.25;
 /// The margin at every knot, a fraction of the band: the gap between knots and the first
 /// knot's forecast error.
 const MIN_MARGIN: f64 = 0.04;
+/// The largest margin, a fraction of the band (reached at 0.24 s of lead under moving ground):
+/// a band shrunk further only ties the mass closer to a forecast that may be wrong by more than
+/// the band.
+const MAX_MARGIN: f64 = 0.4;
 /// How much more than the least peak a plan within the jerk bound may need (above a_max).
 const JERK_PEAK_ALLOWANCE: f64 = 1.2;
 /// The margin of the band, a fraction of it, that the jerk bound may not take (the gap between
@@ -49,6 +60,11 @@ const BAND_MARGIN: f64 = 0.02;
 /// How fast the margin against the unknown ground motion fades once the inputs whose future is
 /// unknown rest (s): margins follow the ground's recent activity, not only the lead time.
 const REST_FADE: f64 = 0.1;
+/// The floor of a plan's least peak under resting ground, a fraction of a_max, unless every
+/// move within a_max is certified admissible: the forecast is then exact but for the loads, and
+/// a mass that rides the edge of what a_max admits has nothing left when the horizon brings a
+/// new swing of the guideway.
+const REST_RESERVE: f64 = 0.2;
 /// The highest peak acceleration a plan may use (m/s^2): beyond it the reactive law takes over.
 const CEILING: f64 = 50.0;
 
@@ -67,6 +83,8 @@ pub(crate) enum Plan {
         high: f64,
         /// The ride target (m/s^2), None with `control.rideFrequency` = 0.
         ride: Option<f64>,
+        /// The plan's peak acceleration (m/s^2): the backstop's authority where it is larger.
+        peak: f64,
     },
     /// Past the bridge and its horizon: the LQR's comfort target, reached at the jerk bound.
     Release,
@@ -111,7 +129,7 @@ impl PreviewLayer {
 /// The margin (m) at `ahead` seconds for a band of half-width `band`, the part against the
 /// ground's unknown future weighted by `activity` (1 while the ground moves).
 fn margin(band: f64, ahead: f64, activity: f64) -> f64 {
-    (MIN_MARGIN * band + activity * 0.5 * FORECAST_DRIFT * ahead * ahead).min(0.5 * band)
+    (MIN_MARGIN * band + activity * 0.5 * FORECAST_DRIFT * ahead * ahead).min(MAX_MARGIN * band)
 }
 
 /// The band around the forecast heights with the half-width of each knot.
@@ -179,6 +197,8 @@ impl Simulation {
         let (a_max, band) = (p.control.max_acceleration, p.control.gap_band);
         let ride_frequency = p.control.ride_frequency;
         let activity = libm::exp(-ground.at_rest_for(t) / REST_FADE);
+        // Under resting ground a plan that a_max does not certify starts from a reserve.
+        let reserve = REST_RESERVE + (1.0 - REST_RESERVE) * activity;
         let knot = layer.forecast.knot();
         for (j, half) in layer.half_bands.iter_mut().enumerate() {
             *half = band - margin(band, (j + 1) as f64 * knot, activity);
@@ -202,7 +222,11 @@ impl Simulation {
             let reach = Reach { now: s.acceleration, jerk: p.control.max_jerk, first: self.step };
             let kernel = &mut layer.kernel;
             let [smooth_hint, any_hint] = &mut layer.hints[k];
-            let smooth = kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING), reach, smooth_hint);
+            let certified = |kernel: &ViabilityKernel| {
+                kernel.every_move_admissible(start, &layer.tube, rates(a_max), a_max, reach)
+            };
+            let floor = if reserve < 1.0 && !certified(kernel) { reserve * a_max } else { a_max };
+            let smooth = kernel.least_peak(start, &layer.tube, rates, (floor, CEILING), reach, smooth_hint);
             let cheaper = |kernel: &mut ViabilityKernel, peak: f64| {
                 let below = peak / JERK_PEAK_ALLOWANCE;
                 below > a_max
@@ -210,7 +234,7 @@ impl Simulation {
             };
             let plan = match smooth {
                 Some((peak, moves)) if peak <= a_max || !cheaper(kernel, peak) => Some((peak, moves)),
-                _ => kernel.least_peak(start, &layer.tube, rates, (a_max, CEILING), ANY_MOVE, any_hint),
+                _ => kernel.least_peak(start, &layer.tube, rates, (floor, CEILING), ANY_MOVE, any_hint),
             };
             let Some((peak, (low, high))) = plan else {
                 layer.plans[k] = Plan::Failed;
@@ -221,7 +245,7 @@ impl Simulation {
             let change = reach.jerk * self.step;
             let (near_low, near_high) = (reach.now - change, reach.now + change);
             if high >= near_low && low <= near_high {
-                layer.plans[k] = Plan::Moves { low, high, ride };
+                layer.plans[k] = Plan::Moves { low, high, ride, peak };
                 continue;
             }
             // The plan's moves are out of the jerk bound's reach (a new forecast moved them): the
@@ -237,7 +261,7 @@ impl Simulation {
                 }
                 None => (low, high),
             };
-            layer.plans[k] = Plan::Moves { low, high, ride };
+            layer.plans[k] = Plan::Moves { low, high, ride, peak };
         }
         self.preview = Some(layer);
     }

@@ -211,3 +211,29 @@ fn with_the_ground_at_rest_the_predictive_layer_keeps_only_the_margin_between_kn
     assert!(c.min_gap >= 0.13 && c.max_gap <= 0.17);
     assert_eq!(ride.state().exceedances.iter().sum::<u64>(), 0);
 }
+
+#[test]
+fn a_bridge_vibrating_freely_under_resting_ground_is_crossed_within_a_max() {
+    // A 0.1 m raised-cosine pulse of 1 s at the towers (right one lagged by L/c) ends a second
+    // before the entry: the train meets a bridge in free vibration, which the layer forecasts
+    // to a millimetre, and the least peak any motion needs to keep dh = 0.02 m is 0.10 m/s^2
+    // (lp_bound.py on the run without rule base). A plan that rides the edge of what a_max
+    // admits met the horizon's next swing with 0.88 m/s^2; from the reserve under resting ground
+    // it stays within a_max.
+    let pulse = |t: f64| {
+        if (0.0..1.0).contains(&t) {
+            0.05 * (1.0 - (2.0 * std::f64::consts::PI * t).cos())
+        } else {
+            0.0
+        }
+    };
+    let mut p = Parameters::mg1();
+    p.train.entry_time = 2.0;
+    p.control.constraints = true;
+    let sim = crossing(&p, &pulse, 1.0).unwrap();
+    let m = &sim.state().maxima;
+    println!("a_v,max {} m/s^2, gap {}-{} m", m.max_acceleration, m.min_gap, m.max_gap);
+    assert!(m.max_acceleration <= p.control.max_acceleration, "{}", m.max_acceleration);
+    assert!(m.min_gap >= 0.13 && m.max_gap <= 0.17);
+    assert_eq!(sim.state().preview_fallbacks, 0);
+}

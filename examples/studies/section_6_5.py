@@ -6,8 +6,10 @@ MG-1, a_max = 0.5 m/s^2, dh = 0.02 m, smooth rail, 16 modes, the FMU's step (5 m
 linear over each step (with derivatives). Scenarios: the TAP017 EW record as the demo (entry 42.5 s;
 the ground options apply) at c = 1000 m/s and 218 km/h, 300 km/h, and c = 500 m/s at 218 km/h; a
 0.1 m raised-cosine tower pulse of 1 s starting at the entry, 218 km/h; without --quick also
-c = 1000 m/s at 150, 250 and 350 km/h and the pulse ending at the entry (the bridge then vibrates
-freely under still ground while the train crosses). The guideway height under each mass for the bound,
+c = 1000 m/s at 150, 250 and 350 km/h, the pulse ending at the entry and the pulse ending a second
+before it (the bridge then vibrates freely under still ground while the train crosses), and the El
+Centro 1940 N-S record (data/IELC180.AT2, entry 4 s: the strongest shaking, at 1-2 Hz, which no
+extrapolation of the towers sees coming) at c = 1000 m/s and 218 km/h. The guideway height under each mass for the bound,
 z_k = y_k - (h_k - h0), is taken from the run without the rule base; each mass rests until it
 enters. The jerk is the largest |a(t + dt) - a(t)| / dt of any mass over the crossing window.
 
@@ -21,7 +23,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 from maglev_tools.lp_bound import crossing_bound  # noqa: E402
-from maglev_tools.records import Record  # noqa: E402
+from maglev_tools.records import Record, displacement, read_record  # noqa: E402
 from maglev_tools.runner import Case, crossing_window, run_cases  # noqa: E402
 from maglev_tools.studies import (MG1, Ground, Study, add_ground_options, last_mass, legend_below,  # noqa: E402
                                   parser, progress, setup_matplotlib)
@@ -44,7 +46,11 @@ def pulse_record(entry, lead, shift=0.0):
 
 
 # Pulse scenarios: the time from the entry to the pulse's start (s).
-PULSES = {"pulse 0.1 m": 0.0, "pulse 0.1 m ending at the entry": -1.0}
+PULSES = {"pulse 0.1 m": 0.0, "pulse 0.1 m ending at the entry": -1.0,
+          "pulse 0.1 m ending 1 s before the entry": -2.0}
+# A second record (not the one the layer was tuned on) and the first mass's entry in it (s).
+EL_CENTRO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "IELC180.AT2")
+EL_CENTRO_ENTRY = 4.0
 
 
 def scenarios(args, ground):
@@ -52,7 +58,8 @@ def scenarios(args, ground):
             ("pulse 0.1 m", 1000.0, 218.0)]
     if not args.quick:
         rows += [("TAP017 EW", 1000.0, v) for v in (150.0, 250.0, 350.0)]
-        rows += [("pulse 0.1 m ending at the entry", 1000.0, 218.0)]
+        rows += [("pulse 0.1 m ending at the entry", 1000.0, 218.0),
+                 ("pulse 0.1 m ending 1 s before the entry", 1000.0, 218.0), ("El Centro 1940 N-S", 1000.0, 218.0)]
     elif args.quick:
         rows = rows[:1] + rows[3:]
     return rows
@@ -68,10 +75,15 @@ def main(argv=None):
     for source, c, kmh in scenarios(args, ground):
         base = {**MG1, **RULES, "ground.waveSpeed": c, "train.speed": kmh / 3.6}
         entry = ground.entry_time(base)
-        record = ground.record if source.startswith("TAP017") else pulse_record(entry, ground.lead, PULSES[source])
+        if source.startswith("TAP017"):
+            record = ground.record
+        elif source.startswith("El Centro"):
+            record, entry = displacement(read_record(EL_CENTRO), baseline=ground.baseline), EL_CENTRO_ENTRY
+        else:
+            record = pulse_record(entry, ground.lead, PULSES[source])
         for label, extra in CONFIGS.items():
             p = {**base, **extra, "train.entryTime": entry}
-            cases.append(Case(p, start=ground.start_time(entry), ground=record, step=STEP, histories=tuple(names),
+            cases.append(Case(p, start=max(record.start, entry - ground.lead), ground=record, step=STEP, histories=tuple(names),
                               tag={"scenario": f"{source}, c = {c:.0f} m/s, {kmh:.0f} km/h", "config": label}))
     results = run_cases(cases, args.fmu, jobs=args.jobs, progress=progress(args), desc="section 6.5")
     h0 = MG1["vehicle.nominalGap"]

@@ -1,10 +1,12 @@
 //! Section 6.5 scenarios natively: MG-1 crossing the bridge under the TAP017 EW record (entry
-//! 42.5 s, as the demo) or a 0.1 m raised-cosine tower pulse, with or without the rule base.
+//! 42.5 s, as the demo), the El Centro 1940 N-S record (entry 3 s) or a 0.1 m raised-cosine tower
+//! pulse, with or without the rule base.
 //!
 //! Usage: `cargo run --release -p maglev_models --example constraint_study -- [options]`
-//! with `speed=218 c=1000 band=0.02 amax=0.5 rules=1 ground=tap017|pulse|still
-//! dt=0.005 comm=0.005 held=0 preview=0 jerk=40 ride=0.8 shift=0 guideway=FILE` (`shift`: the
-//! pulse's start after the entry, s; `jerk` and `ride` default to the model's). Prints a_v,max,
+//! with `speed=218 c=1000 band=0.02 amax=0.5 rules=1 ground=tap017|elcentro|pulse|still
+//! entry=42.5 dt=0.005 comm=0.005 held=0 preview=0 jerk=40 ride=0.8 shift=0 guideway=FILE`
+//! (`entry`: the first mass's entry, s, 2 for the pulse; `shift`: the pulse's start after the
+//! entry, s; `jerk` and `ride` default to the model's). Prints a_v,max,
 //! the gap range, the peak jerk (largest |a(t + dt) - a(t)| / dt of any mass on the grid in the
 //! crossing window) and the exceedances;
 //! `guideway=FILE` writes the guideway height under each mass, z_k = y_k - (h_k - h0), at every
@@ -38,14 +40,26 @@ fn main() {
     p.bridge.modes = num("modes", "16") as usize;
     let ground = get("ground", "tap017");
     let held = num("held", "0") != 0.0;
-    let entry = if ground == "tap017" { 42.5 } else { 2.0 };
-    p.train.entry_time = entry;
-    let record = if ground == "tap017" {
-        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/TAP017-E.AT2");
-        Some(read_peer(&std::fs::read_to_string(root).expect("the record")).expect("a PEER record"))
-    } else {
-        None
+    let file = match ground.as_str() {
+        "tap017" => Some("TAP017-E.AT2"),
+        "elcentro" => Some("IELC180.AT2"),
+        _ => None,
     };
+    let entry = num(
+        "entry",
+        if ground == "tap017" {
+            "42.5"
+        } else if ground == "elcentro" {
+            "3"
+        } else {
+            "2"
+        },
+    );
+    p.train.entry_time = entry;
+    let record = file.map(|file| {
+        let path = format!("{}/../data/{file}", env!("CARGO_MANIFEST_DIR"));
+        read_peer(&std::fs::read_to_string(path).expect("the record")).expect("a PEER record")
+    });
     let begin = entry + num("shift", "0");
     let signal = |t: f64| -> f64 {
         match (&record, ground.as_str()) {

@@ -187,3 +187,25 @@ fn the_predictive_rule_base_converges_in_the_step_like_the_free_run() {
     let (gap, gap_fine) = (default.state().maxima.min_gap, quarter.state().maxima.min_gap);
     assert!(gap_fine >= 0.13 - 1e-6 && (gap - gap_fine).abs() < 2e-4);
 }
+
+#[test]
+fn the_backstop_holds_the_band_where_the_ground_strays_from_the_forecast() {
+    // El Centro 1940 N-S at c = 1000 m/s from an entry at 4 s: the strongest shaking, 1-2 Hz,
+    // which the layer's extrapolation of the towers misses by centimetres over the horizon; the
+    // plans alone let the gap out of the band by up to 0.7 mm (no plan failed). The backstop
+    // (the gap rule at five times the reactive authority) keeps it in.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/IELC180.AT2");
+    let r = read_peer(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let mut p = demo(0.02, PREDICTIVE);
+    p.train.entry_time = 4.0;
+    let (sim, _) = run(&p, &r);
+    let m = &sim.state().maxima;
+    println!(
+        "El Centro, entry 4 s: a_v,max {:.3} m/s^2, gap {:.7}-{:.7} m, {} plans failed",
+        m.max_acceleration,
+        m.min_gap,
+        m.max_gap,
+        sim.state().preview_fallbacks
+    );
+    assert!(m.min_gap >= 0.13 - 1e-6 && m.max_gap <= 0.17 + 1e-6);
+}

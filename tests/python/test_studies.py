@@ -125,6 +125,11 @@ def test_section_6_5_sets_the_rule_base_against_the_lp_bound(studies):
         assert 0.0 < bound <= reactive["av_max"], scenario
         assert reactive["ratio_to_bound"] == reactive["av_max"] / bound
         assert reactive["max_constraint_force_p0"] > 0.0 and free["max_constraint_force_p0"] == 0.0
+        # The mark for the predictive layer: the band held, a_v,max within a_max or three
+        # times the bound.
+        predictive = row["predictive"]
+        assert predictive["in_band"] and predictive["preview_fallbacks"] == 0, scenario
+        assert predictive["av_max"] <= max(t["a_max_m_s2"], 3.0 * bound), scenario
 
 
 def test_a_reused_instance_equals_fresh_ones_and_a_pool_equals_one_process(fmu):
