@@ -16,7 +16,7 @@ use std::collections::VecDeque;
 const BOUNDARY_TOLERANCE: f64 = 1e-9;
 /// How long the extrapolation of a tower holds on to the ground's present acceleration (s): it
 /// fades as e^(-e / T). Ground motion does not keep an acceleration over a horizon of 0.4 s (a
-/// 0.1 m pulse of 1 s, extrapolated at constant acceleration, put the guideway 0.09 m off at
+/// 0.1 m pulse of 1 s, extrapolated at constant acceleration, put the guideway 0.08 m off at
 /// 0.4 s); the best of a sweep on the section 6.5 scenarios (BENCHMARKS.md section 8).
 const ACCELERATION_MEMORY: f64 = 0.5;
 

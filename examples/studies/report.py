@@ -286,7 +286,16 @@ def write_report(out):
                   "The LP bound is the smallest peak acceleration of any trajectory that keeps every mass's gap in "
                   "the band, the mass at rest until it enters, over the guideway the run without the rule base "
                   "shows (`python/maglev_tools/lp_bound.py`). Jerk: the largest |a(t + dt) - a(t)| / dt.\n")
+        a_max = t["a_max_m_s2"]
+
+        def held(q):
+            return q["in_band"] and q["av_max"] <= a_max * (1 + 1e-9)
+
         rows = []
+        # The mark for the predictive layer: the band held within max(a_max, 3 x bound).
+        missed = [scenario for scenario, row in t["scenarios"].items()
+                  if not (row["predictive"]["in_band"]
+                          and row["predictive"]["av_max"] <= max(a_max, 3.0 * row["lp_bound"]) * (1 + 1e-9))]
         for scenario, row in t["scenarios"].items():
             bound = row["lp_bound"]
             for label in ("no rule base", "reactive", "predictive"):
@@ -294,10 +303,14 @@ def write_report(out):
                 rows.append([scenario, label, f"{q['av_max']:.3f}", f"{q['min_gap']:.4f}..{q['max_gap']:.4f}",
                              "yes" if q["in_band"] else "no", f"{q['jerk']:.0f}", f"{q['max_constraint_force_p0']:.3f}",
                              f"{q['comfort_exceedance_time_s']:.3f}", f"{bound:.3f}",
-                             f"{q['ratio_to_bound']:.1f}" if q["ratio_to_bound"] else "-"])
+                             f"{q['ratio_to_bound']:.1f}" + (" (within a_max)" if held(q) else "")
+                             if q["ratio_to_bound"] else "-"])
         md.append(table(["scenario", "controller", "a_v,max (m/s^2)", "gap range (m)", "gap in band",
                          "peak jerk (m/s^3)", "max F_c / p0", "time beyond a_max (mass-s)", "LP bound (m/s^2)",
                          "a_v,max / bound"], rows))
+        md.append("\nThe predictive layer " + ("holds the band with a_v,max within max(a_max, 3 x the LP bound) on "
+                  "every row." if not missed else "misses the band or max(a_max, 3 x the LP bound) on: "
+                  + "; ".join(missed) + ".") + "\n")
         md.append("\nThe paper's F_max/p0 of Fig. 15, (G - p0 + f)/p0, is identically a_v,max / g (the mass row "
                   "reads M y'' = G - p0 + f), so its agreement with 'larger control efforts' says no more than "
                   "the a_v,max column; the constraint force F_c (`train.maxConstraintForce`, here over p0) is what "
