@@ -114,6 +114,13 @@ pub struct GapForecast {
     pub rate_slope: f64,
 }
 
+impl GapForecast {
+    /// (h(a), h'(a)): the end-of-step gap and gap rate for the end-of-step acceleration a.
+    pub fn at(&self, acceleration: f64) -> (f64, f64) {
+        (self.gap0 + self.gap_slope * acceleration, self.rate0 + self.rate_slope * acceleration)
+    }
+}
+
 impl ConstraintLimits {
     /// The limits of the control parameters for a mass of nominal gap h0 on a bridge of first
     /// natural frequency `first_frequency` (Hz): B = a_max + omega_1^2 dh / 2, J = omega_1 B.
@@ -226,6 +233,23 @@ fn gap_forecast(kinematics: &Kinematics, guideway: GuidewayMotion, nominal: f64)
     }
 }
 
+/// A step on which the stopping curve of `limits` binds, for the end-of-step target `candidate`:
+/// the constant-acceleration kinematics it takes (`correct_mass` says why), the accelerations the
+/// curve admits, and the step's mean acceleration under Newmark, as the displacement sees it.
+fn stopping_step(
+    limits: &ConstraintLimits,
+    start: &MassState,
+    (step, beta): (f64, f64),
+    guideway: GuidewayMotion,
+    nominal: f64,
+    candidate: f64,
+) -> (Kinematics, (f64, f64), f64) {
+    let kinematics = Kinematics::constant_acceleration(start.displacement, start.velocity, step);
+    let safe = limits.safe_accelerations(&gap_forecast(&kinematics, guideway, nominal));
+    let mean = (1.0 - 2.0 * beta) * start.acceleration + 2.0 * beta * candidate;
+    (kinematics, safe, mean)
+}
+
 /// Larger real root of a2 x^2 + a1 x + a0 (a2 > 0), numerically stable.
 fn larger_root(a2: f64, a1: f64, a0: f64) -> f64 {
     let discriminant = (a1 * a1 - 4.0 * a2 * a0).max(0.0).sqrt();
@@ -311,16 +335,14 @@ pub(crate) fn correct_mass(
             // would end the step past the backstop's stopping curve, the gap rule with the
             // backstop's authority takes the step (as the reactive rule does with its own).
             let backstop = limits.backstop(peak);
-            let newmark = gap_forecast(&mass, guideway, gap);
-            let end =
-                (newmark.gap0 + newmark.gap_slope * chosen, newmark.rate0 + newmark.rate_slope * chosen);
-            let outside = end.0 > backstop.max_gap || end.0 < backstop.min_gap;
-            *gap_locked |= outside || backstop.violation_coming(end.0, end.1);
+            let (h, w) = gap_forecast(&mass, guideway, gap).at(chosen);
+            let outside = h > backstop.max_gap || h < backstop.min_gap;
+            *gap_locked |= outside || backstop.violation_coming(h, w);
             let mut gap_rule = chosen != target;
             if *gap_locked {
-                kinematics = Kinematics::constant_acceleration(start.displacement, start.velocity, step);
-                let (low, high) = backstop.safe_accelerations(&gap_forecast(&kinematics, guideway, gap));
-                let mean = (1.0 - 2.0 * beta) * start.acceleration + 2.0 * beta * chosen;
+                let (steady, (low, high), mean) =
+                    stopping_step(&backstop, start, (step, beta), guideway, gap, chosen);
+                kinematics = steady;
                 chosen = mean.max(low).min(high);
                 gap_rule = true;
             }
@@ -328,27 +350,20 @@ pub(crate) fn correct_mass(
         }
         Some(RuleInputs { limits, step, beta, .. }) => {
             let comfortable = limits.comfortable(free_acceleration);
-            let forecast = |k: &Kinematics| gap_forecast(k, guideway, gap);
             let change = limits.jerk * step;
             let ramp = |a: f64| a.max(start.acceleration - change).min(start.acceleration + change);
             // In an episode (the step starts under rule 2 or 4) the acceleration returns to the
             // comfort target at the rule's jerk.
             let in_episode = matches!(start.rule, Rule::Gap | Rule::GapOverAcceleration);
             let candidate = if in_episode { ramp(comfortable) } else { comfortable };
-            let newmark = forecast(&mass);
-            let end = (
-                newmark.gap0 + newmark.gap_slope * candidate,
-                newmark.rate0 + newmark.rate_slope * candidate,
-            );
-            *gap_locked |= limits.violation_coming(end.0, end.1);
+            let (h, w) = gap_forecast(&mass, guideway, gap).at(candidate);
+            *gap_locked |= limits.violation_coming(h, w);
             let mut chosen = candidate;
             if *gap_locked {
                 // The stopping curve binds: constant acceleration over the step (see above).
-                kinematics = Kinematics::constant_acceleration(start.displacement, start.velocity, step);
-                let steady = forecast(&kinematics);
-                let (low, high) = limits.safe_accelerations(&steady);
-                // The step's mean acceleration under Newmark, as the displacement sees it.
-                let mean = (1.0 - 2.0 * beta) * start.acceleration + 2.0 * beta * candidate;
+                let (steady, (low, high), mean) =
+                    stopping_step(limits, start, (step, beta), guideway, gap, candidate);
+                kinematics = steady;
                 // The jerk bound yields only to the stopping curve.
                 chosen = ramp(mean.max(low).min(high)).max(low).min(high);
             }
