@@ -17,6 +17,7 @@
 
 use crate::cable::ParabolicCable;
 use crate::dot_product::dot;
+use crate::matrix_exponential::{exponential, Norm};
 use crate::parameters::BridgeParameters;
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::{Deserialize, Serialize};
@@ -246,7 +247,7 @@ impl ExactModes {
                     [0.0, 0.0, 0.0, 1.0],
                     [0.0, 0.0, 0.0, 0.0],
                 ];
-                let e = exponential(generator);
+                let e = exponential(generator, Norm::LargestRowSum, 20);
                 let (to_q, to_f) = (1.0 / omega, 1.0 / (m * omega));
                 // q1 = (e00 omega q0 + e01 v0 + e02 f0 / (m omega) + e03 (f1 - f0) / (m omega)) / omega.
                 [
@@ -287,41 +288,6 @@ impl ExactModes {
         let v1 = v_free + k[7] * f1;
         (v1, (f1 - self.damping * v1 - self.stiffness[n] * q1) / self.mass)
     }
-}
-
-/// exp(M) of a 4 x 4 matrix by scaling and squaring of its Taylor series.
-fn exponential(m: [[f64; 4]; 4]) -> [[f64; 4]; 4] {
-    let norm = m.iter().map(|row| row.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
-    let mut squarings = 0;
-    let mut scale = 1.0;
-    while norm * scale > 0.25 {
-        scale *= 0.5;
-        squarings += 1;
-    }
-    let a = m.map(|row| row.map(|x| x * scale));
-    let product = |x: &[[f64; 4]; 4], y: &[[f64; 4]; 4]| {
-        let mut z = [[0.0; 4]; 4];
-        for i in 0..4 {
-            for j in 0..4 {
-                z[i][j] = (0..4).map(|k| x[i][k] * y[k][j]).sum();
-            }
-        }
-        z
-    };
-    let mut term = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
-    let mut sum = term;
-    for k in 1..=20 {
-        term = product(&term, &a).map(|row| row.map(|x| x / k as f64));
-        for i in 0..4 {
-            for j in 0..4 {
-                sum[i][j] += term[i][j];
-            }
-        }
-    }
-    for _ in 0..squarings {
-        sum = product(&sum, &sum);
-    }
-    sum
 }
 
 /// The beam's equations of one Newmark step, (D + C b b^T) q = r with D diagonal, factored.

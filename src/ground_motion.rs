@@ -14,12 +14,6 @@ use std::collections::VecDeque;
 
 /// A delayed time within this fraction of the lag (or a few ulps) of a piece boundary is at it.
 const BOUNDARY_TOLERANCE: f64 = 1e-9;
-/// How long the extrapolation of a tower holds on to the ground's present acceleration (s): it
-/// fades as e^(-e / T). Ground motion does not keep an acceleration over a horizon of 0.4 s (a
-/// 0.1 m pulse of 1 s, extrapolated at constant acceleration, put the guideway 0.08 m off at
-/// 0.4 s); the best of a sweep on the section 6.5 scenarios (BENCHMARKS.md section 8).
-const ACCELERATION_MEMORY: f64 = 0.5;
-
 /// One tower's input over the current interval: d(t) = value + rate (t - start).
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct LinearInput {
@@ -154,50 +148,15 @@ impl TowerMotion {
         }
     }
 
-    /// The left tower's displacement `ahead` seconds after t extrapolated to second order
-    /// from what the inputs have given up to t (m): d + d' e + d'' T (e - T (1 - e^(-e / T)))
-    /// from the start of the current piece (e the time since), the acceleration d'' (the change
-    /// of rate between the last two pieces) fading in T = `ACCELERATION_MEMORY` (d'' e^2 / 2
-    /// while e << T). A held input (rate 0) has its rate and d'' from the differences of its last
-    /// three values, so that a forecast does not depend on how the importer feeds the input.
-    /// Without a lag there is no history and the extrapolation is the current piece.
-    pub fn left_extrapolated(&self, t: f64, ahead: f64) -> f64 {
-        let elapsed = t + ahead - self.start;
-        let n = self.history.len();
-        let (rate, acceleration) = match (n.checked_sub(1).map(|i| self.history[i]), self.left.rate) {
-            (Some((previous_start, previous)), rate) if rate != 0.0 && self.start > previous_start => {
-                (rate, (rate - previous.rate) / (self.start - previous_start))
-            }
-            (Some((previous_start, previous)), _) if n >= 2 && self.start > previous_start => {
-                let (before_start, before) = self.history[n - 2];
-                let recent = self.start - previous_start;
-                let slope = (self.left.value - previous.value) / recent;
-                if previous_start > before_start {
-                    let older = previous_start - before_start;
-                    let earlier_slope = (previous.value - before.value) / older;
-                    let acceleration = (slope - earlier_slope) / (0.5 * (recent + older));
-                    (slope + 0.5 * recent * acceleration, acceleration)
-                } else {
-                    (slope, 0.0)
-                }
-            }
-            (_, rate) => (rate, 0.0),
-        };
-        let memory = ACCELERATION_MEMORY;
-        let faded = memory * (elapsed - memory * (1.0 - libm::exp(-elapsed / memory)));
-        self.left.value + rate * elapsed + acceleration * faded
+    /// Delay L / c of the right tower, or None when it has its own input (s).
+    pub fn lag(&self) -> Option<f64> {
+        self.lag
     }
 
-    /// The tower separation `ahead` seconds after t as far as it is known at t (m): the right
-    /// tower's lagged past exactly, the left tower (and the right beyond the lag) extrapolated
-    /// as [`Self::left_extrapolated`].
-    pub fn separation_forecast(&self, t: f64, ahead: f64) -> f64 {
-        let right = match self.lag {
-            Some(lag) if ahead <= lag => self.right_at(t + ahead),
-            Some(lag) => self.left_extrapolated(t, ahead - lag),
-            None => self.right_at(t + ahead),
-        };
-        right - self.left_extrapolated(t, ahead)
+    /// The left tower's input `back` pieces before the current one (1: the last one before it)
+    /// as (start, input), while the history holds it (kept only with a lag).
+    pub fn earlier_left(&self, back: usize) -> Option<(f64, LinearInput)> {
+        self.history.len().checked_sub(back).map(|i| self.history[i])
     }
 
     /// Left tower displacement d_x0(t) (m).
@@ -267,31 +226,5 @@ mod tests {
             nanoseconds.forget_before(node);
         }
         assert!(differing_boundaries > 10, "the grids must differ somewhere: {differing_boundaries}");
-    }
-
-    /// A ramp is extrapolated exactly; a constant acceleration as a parabola over short leads,
-    /// and with its part fading at longer ones: at a lead of T, e^-1 T^2 d'' against T^2 d'' / 2.
-    #[test]
-    fn the_extrapolation_keeps_the_rate_and_lets_the_acceleration_fade() {
-        let (h, memory) = (0.005, ACCELERATION_MEMORY);
-        let mut ramp = TowerMotion::new(Some(0.08), 0.0);
-        let mut parabola = TowerMotion::new(Some(0.08), 0.0);
-        let d = |t: f64| 0.5 * 2.0 * t * t;
-        for k in 0..100u64 {
-            let t = k as f64 * h;
-            ramp.set_inputs(t, LinearInput { value: 0.3 * t, rate: 0.3 }, LinearInput::default());
-            let rate = (d(t + h) - d(t)) / h;
-            parabola.set_inputs(t, LinearInput { value: d(t), rate }, LinearInput::default());
-        }
-        let t = 99.0 * h;
-        for ahead in [0.0, 0.1, 0.4] {
-            assert!((ramp.left_extrapolated(t, ahead) - 0.3 * (t + ahead)).abs() < 1e-14);
-        }
-        // The pieces' rates are the chords' (2 t + h): the parabola of the pieces, d + d' e + e^2.
-        let along = |e: f64| d(t) + (2.0 * t + h) * e;
-        let short = parabola.left_extrapolated(t, 0.001) - along(0.001);
-        assert!((short - 0.001f64 * 0.001).abs() < 1e-3 * 0.001 * 0.001, "{short}");
-        let long = parabola.left_extrapolated(t, memory) - along(memory);
-        assert!((long - 2.0 * memory * memory * libm::exp(-1.0)).abs() < 1e-12, "{long}");
     }
 }

@@ -27,26 +27,23 @@
 
 pub mod beam;
 pub mod cable;
-pub mod controller;
-pub mod crossing;
+pub mod control;
 mod dot_product;
 pub mod filters;
-pub mod forecast;
 pub mod ground_motion;
 pub mod irregularity;
+mod matrix_exponential;
 pub mod newmark;
 pub mod parameter_ranges;
 pub mod parameters;
-mod preview;
+pub mod preview;
 pub mod simulation;
 pub mod time_grid;
 pub mod vehicle;
-pub mod viability;
 
 pub use beam::{ModeType, NaturalMode, SuspendedBeam};
-pub use controller::{lqr_gains, Rule};
-pub use crossing::{CrossingMaxima, MassOutput, STATIONS};
+pub use control::{lqr_gains, Rule};
 pub use ground_motion::{LinearInput, TowerMotion};
 pub use parameters::{LoadModel, ParameterError, Parameters};
-pub use simulation::{Simulation, Snapshot, SolverError, StepReport};
+pub use simulation::{CrossingMaxima, MassOutput, Simulation, Snapshot, SolverError, StepReport, STATIONS};
 pub use time_grid::MAX_STEPS_PER_CALL;

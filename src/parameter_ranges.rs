@@ -8,7 +8,36 @@
 //!
 //! [`Parameters::validate`]: crate::Parameters::validate
 
-use crate::parameters::{ParameterError, MAX_WAVELENGTH, MIN_TIME_STEP, MIN_WAVELENGTH};
+use std::fmt;
+
+/// A parameter outside its allowed range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterError {
+    /// FMU variable name of the parameter.
+    pub name: &'static str,
+    /// The value given.
+    pub value: f64,
+    /// The allowed range, in words.
+    pub allowed: String,
+}
+
+impl fmt::Display for ParameterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {} is outside the allowed range {}", self.name, self.value, self.allowed)
+    }
+}
+
+impl std::error::Error for ParameterError {}
+
+/// Shortest rail wavelength accepted (m): bounds the profile's memory.
+pub const MIN_WAVELENGTH: f64 = 0.2;
+/// Longest rail wavelength accepted (m): bounds the profile's memory.
+pub const MAX_WAVELENGTH: f64 = 2000.0;
+/// Smallest internal time step accepted (s): with `MAX_STEPS_PER_CALL` it bounds the work of
+/// one call, 0.1 s of simulated time at this step.
+///
+/// [`MAX_STEPS_PER_CALL`]: crate::time_grid::MAX_STEPS_PER_CALL
+pub const MIN_TIME_STEP: f64 = 1e-6;
 
 /// A closed range `[min, max]` of one real parameter, with the parameter's FMU variable name.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -5,8 +5,8 @@
 //! variable names, so a message reads the same from Rust and from an importer.
 
 use crate::parameter_ranges as ranges;
+pub use crate::parameter_ranges::{ParameterError, MAX_WAVELENGTH, MIN_TIME_STEP, MIN_WAVELENGTH};
 use serde::{Deserialize, Serialize};
-use std::fmt;
 
 /// Standard gravity used throughout (docs/INTERPRETATION.md, "Units").
 pub const GRAVITY: f64 = 9.81;
@@ -173,42 +173,14 @@ pub struct Parameters {
     pub solver: SolverParameters,
 }
 
-/// A parameter outside its allowed range.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParameterError {
-    /// FMU variable name of the parameter.
-    pub name: &'static str,
-    /// The value given.
-    pub value: f64,
-    /// The allowed range, in words.
-    pub allowed: String,
-}
-
-impl fmt::Display for ParameterError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {} is outside the allowed range {}", self.name, self.value, self.allowed)
-    }
-}
-
-impl std::error::Error for ParameterError {}
-
 /// The default preview horizon of the predictive constraint layer (s).
 pub const PREVIEW_HORIZON: f64 = 0.4;
 /// The default natural frequency of the predictive layer's ride target (Hz).
 pub const RIDE_FREQUENCY: f64 = 0.8;
 /// Largest number of Galerkin modes accepted.
 pub const MAX_MODES: usize = 1024;
-/// Shortest rail wavelength accepted (m): bounds the profile's memory.
-pub const MIN_WAVELENGTH: f64 = 0.2;
-/// Longest rail wavelength accepted (m): bounds the profile's memory.
-pub const MAX_WAVELENGTH: f64 = 2000.0;
 /// Largest number of moving masses accepted.
 pub const MAX_MASSES: usize = 4096;
-/// Smallest internal time step accepted (s): with `MAX_STEPS_PER_CALL` it bounds the work of
-/// one call, 0.1 s of simulated time at this step.
-///
-/// [`MAX_STEPS_PER_CALL`]: crate::time_grid::MAX_STEPS_PER_CALL
-pub const MIN_TIME_STEP: f64 = 1e-6;
 /// The automatic internal step is this step halved until it resolves the deck band (s): the
 /// paper's step (section 5), so that its communication steps stay on the grid.
 pub const AUTOMATIC_BASE_STEP: f64 = 0.005;
@@ -325,23 +297,6 @@ impl Parameters {
         // Not given for TR06; the MG band of 0.02 m would exceed h0 = 8 mm.
         p.control.gap_band = 0.002;
         p
-    }
-
-    /// The internal step used with the beam `beam` of these parameters (s): `solver.timeStep`
-    /// when positive; when it is 0, the largest `AUTOMATIC_BASE_STEP / 2^j` with
-    /// 2 pi f_c h <= `AUTOMATIC_PHASE_PER_STEP`, f_c = max(30 Hz, 1.5 f1, f3) the top of the
-    /// EN 1990 A2.4.4.2.1 deck band (`filters::deck_band`), at least `MIN_TIME_STEP`.
-    pub fn internal_step(&self, beam: &crate::beam::SuspendedBeam) -> f64 {
-        if self.solver.time_step > 0.0 {
-            return self.solver.time_step;
-        }
-        let frequencies: Vec<f64> = beam.natural_modes().iter().map(|m| m.frequency).collect();
-        let band = crate::filters::deck_band(&frequencies);
-        let mut h = AUTOMATIC_BASE_STEP;
-        while 2.0 * std::f64::consts::PI * band * h > AUTOMATIC_PHASE_PER_STEP && h / 2.0 >= MIN_TIME_STEP {
-            h /= 2.0;
-        }
-        h
     }
 
     /// Number of moving masses K.

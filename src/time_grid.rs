@@ -1,6 +1,11 @@
 //! The integrator's fixed time grid t_k = t0 + k dt: anchored at the start time, independent
 //! of the communication points, so that any partition of a run into communication steps takes
-//! the same internal steps.
+//! the same internal steps; and the internal step itself, automatic from the beam's modes
+//! unless the solver names one.
+
+use crate::beam::SuspendedBeam;
+use crate::filters::deck_band;
+use crate::parameters::{Parameters, AUTOMATIC_BASE_STEP, AUTOMATIC_PHASE_PER_STEP, MIN_TIME_STEP};
 
 /// Most internal steps that one `Simulation::advance` call may take: 500 s of simulated time
 /// at the paper's 5 ms, 0.1 s at the smallest internal step `MIN_TIME_STEP`, about 0.15 s of
@@ -53,6 +58,23 @@ impl TimeGrid {
     pub fn resolves(&self, k: u64) -> bool {
         self.node_time(k + 1) > self.node_time(k)
     }
+}
+
+/// The internal step of `parameters` for their beam `beam` (s): `solver.timeStep` when
+/// positive; when it is 0, the largest `AUTOMATIC_BASE_STEP / 2^j` with
+/// 2 pi f_c h <= `AUTOMATIC_PHASE_PER_STEP`, f_c = max(30 Hz, 1.5 f1, f3) the top of the
+/// EN 1990 A2.4.4.2.1 deck band (`filters::deck_band`), at least `MIN_TIME_STEP`.
+pub fn internal_step(parameters: &Parameters, beam: &SuspendedBeam) -> f64 {
+    if parameters.solver.time_step > 0.0 {
+        return parameters.solver.time_step;
+    }
+    let frequencies: Vec<f64> = beam.natural_modes().iter().map(|m| m.frequency).collect();
+    let band = deck_band(&frequencies);
+    let mut h = AUTOMATIC_BASE_STEP;
+    while 2.0 * std::f64::consts::PI * band * h > AUTOMATIC_PHASE_PER_STEP && h / 2.0 >= MIN_TIME_STEP {
+        h /= 2.0;
+    }
+    h
 }
 
 #[cfg(test)]

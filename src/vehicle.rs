@@ -14,7 +14,7 @@
 //! The voltage is V = V0 + Kd e' + Kp e + Ki int e, where the bias V0 = R0 i(0) is the steady
 //! state of eq. (21) that the differentiated form leaves implicit.
 
-use crate::controller::{lqr_gains, Rule};
+use crate::control::{lqr_gains, Rule};
 use crate::newmark::{Kinematics, StepFactors};
 use crate::parameters::Parameters;
 use serde::{Deserialize, Serialize};
@@ -253,4 +253,10 @@ pub fn apply_accelerations(
     s.error_rate = error.velocity(s.error_acceleration);
     s.gap = nominal_gap + s.displacement - guideway.height;
     s.gap_rate = s.velocity - guideway.rate;
+}
+
+/// int e dt at the end of a step of h by the trapezoidal rule (A s/m).
+#[inline]
+pub(crate) fn integrate_error(start: &MassState, end: &MassState, h: f64) -> f64 {
+    start.error_integral + 0.5 * h * (start.error + end.error)
 }

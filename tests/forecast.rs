@@ -1,7 +1,7 @@
 //! The guideway forecast of the predictive layer against the model itself: MG-1 at 218 km/h on
 //! a smooth rail with the ground still (so that nothing unknown lies ahead), forecast from the
 //! state at several times of the crossing and compared with the guideway the run then meets.
-use maglev_bridge::forecast::{GuidewayForecast, MovingLoad};
+use maglev_bridge::preview::{GuidewayForecast, MovingLoad};
 use maglev_bridge::{LinearInput, Parameters, Simulation};
 
 #[test]

@@ -318,7 +318,7 @@ def write_report(out):
                   "alone keeps (dh = 0.04 m on the first scenario), is exactly rule 3 (a_v,max 0.500 m/s^2, "
                   "`models/tests/section_6_5.rs`); with the paper's band it cannot come near the bound: it knows "
                   "only the current gap and rate and must brake hard when the guideway's motion brings the gap to "
-                  "an edge. The predictive layer (`control.previewHorizon` = 0.4 s, src/preview.rs) forecasts "
+                  "an edge. The predictive layer (`control.previewHorizon` = 0.4 s, src/preview/) forecasts "
                   "the guideway under each mass from the model's own state (the beam's modes, the loads, the "
                   "towers: the right one known for L/c ahead by the wave passage, the left one extrapolated "
                   "to second order from its last input pieces, its acceleration fading in 0.5 s) and takes its ride "

@@ -124,7 +124,7 @@ impl Derived {
             cable_tension: beam.dead_tension(),
             resonant_speeds,
             crossing_window: p.crossing_window(),
-            internal_step: p.internal_step(&beam),
+            internal_step: maglev_bridge::time_grid::internal_step(p, &beam),
             deck_band,
         }
     }

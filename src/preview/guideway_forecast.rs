@@ -7,9 +7,9 @@
 //! exactly over a knot under a force held at its value in the knot's middle: the masses' present
 //! loads at their positions then (they move at the train speed; what the controller will add
 //! is not known and is left out) and the support forcing of eq. (36) for the tower separation
-//! then. The separation ahead is what the tower inputs give (`TowerMotion::separation_forecast`):
+//! then. The separation ahead is what the tower inputs give (`tower_forecast::separation_forecast`):
 //! the left tower extrapolated to second order from its last input pieces (its acceleration
-//! fading, `ground_motion::ACCELERATION_MEMORY`), the right one, with wave passage, the left
+//! fading, `tuning::ACCELERATION_MEMORY`), the right one, with wave passage, the left
 //! one's known past for the first L / c of the horizon. The cable's tension increment Delta T_s
 //! of the present separation is left out of the stiffness (its share of the tension is below
 //! 1e-3 for the paper's records). The guideway under a mass is u(x) - r(x) at its position at
@@ -21,6 +21,7 @@
 
 use crate::beam::{mode_shapes, SuspendedBeam};
 use crate::dot_product::{dot, dot_pair};
+use crate::matrix_exponential::{exponential, Norm};
 use nalgebra::SymmetricEigen;
 
 /// A mass as the forecast sees it: where it is now and the load it puts on the beam.
@@ -185,35 +186,10 @@ impl GuidewayForecast {
 }
 
 /// The exact step over `h` of x'' + c x' + w2 x = 0: (x, v) -> [a b; c d] (x, v), from the
-/// matrix exponential of [[0, 1], [-w2, -c]] h by scaling and squaring.
+/// matrix exponential of [[0, 1], [-w2, -c]] h.
 fn oscillator_step(w2: f64, damping: f64, h: f64) -> [f64; 4] {
-    let m = [0.0, h, -w2 * h, -damping * h];
-    let norm = m.iter().fold(0.0f64, |s, x| s.max(x.abs()));
-    let mut squarings = 0;
-    let mut scale = 1.0;
-    while norm * scale > 0.25 {
-        scale *= 0.5;
-        squarings += 1;
-    }
-    let a = m.map(|x| x * scale);
-    let multiply = |p: [f64; 4], q: [f64; 4]| {
-        [
-            p[0] * q[0] + p[1] * q[2],
-            p[0] * q[1] + p[1] * q[3],
-            p[2] * q[0] + p[3] * q[2],
-            p[2] * q[1] + p[3] * q[3],
-        ]
-    };
-    // Taylor series of exp(a) to convergence (|a| <= 1/4: 16 terms are far below rounding).
-    let (mut sum, mut term) = ([1.0, 0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0]);
-    for k in 1..=16 {
-        term = multiply(term, a).map(|x| x / k as f64);
-        sum = [sum[0] + term[0], sum[1] + term[1], sum[2] + term[2], sum[3] + term[3]];
-    }
-    for _ in 0..squarings {
-        sum = multiply(sum, sum);
-    }
-    sum
+    let [[a, b], [c, d]] = exponential([[0.0, h], [-w2 * h, -damping * h]], Norm::LargestEntry, 16);
+    [a, b, c, d]
 }
 
 #[cfg(test)]
