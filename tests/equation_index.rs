@@ -34,7 +34,8 @@ fn index() -> Vec<Row> {
 
 /// Whether a trimmed line defines `name` (a function, type or constant).
 fn defines(line: &str, name: &str) -> bool {
-    let line = ["pub(crate) ", "pub(super) ", "pub "].iter().find_map(|p| line.strip_prefix(p)).unwrap_or(line);
+    let line =
+        ["pub(crate) ", "pub(super) ", "pub "].iter().find_map(|p| line.strip_prefix(p)).unwrap_or(line);
     ["fn ", "struct ", "enum ", "const ", "type ", "trait "].iter().any(|keyword| {
         line.strip_prefix(keyword)
             .and_then(|rest| rest.strip_prefix(name))
