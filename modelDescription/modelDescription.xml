@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{765e5a5c-b3c1-85ee-a735-e628e213d670}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{063e5404-84f3-8d48-a7eb-2b2eebf3e6fd}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MaglevBridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -700,7 +700,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- Index 156 -->
-    <ScalarVariable name="bridge.midspanDeflection" valueReference="155" description="Deflection u(L/2) (upward)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.midspanDeflection" valueReference="155" description="Deflection u(L/2), upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 157 -->
@@ -708,79 +708,79 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- Index 158 -->
-    <ScalarVariable name="bridge.deflection[1]" valueReference="157" description="Deflection at x/L = 1/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[1]" valueReference="157" description="Deflection at x/L = 1/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 159 -->
-    <ScalarVariable name="bridge.deflection[2]" valueReference="158" description="Deflection at x/L = 2/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[2]" valueReference="158" description="Deflection at x/L = 2/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 160 -->
-    <ScalarVariable name="bridge.deflection[3]" valueReference="159" description="Deflection at x/L = 3/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[3]" valueReference="159" description="Deflection at x/L = 3/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 161 -->
-    <ScalarVariable name="bridge.deflection[4]" valueReference="160" description="Deflection at x/L = 4/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[4]" valueReference="160" description="Deflection at x/L = 4/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 162 -->
-    <ScalarVariable name="bridge.deflection[5]" valueReference="161" description="Deflection at x/L = 5/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[5]" valueReference="161" description="Deflection at x/L = 5/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 163 -->
-    <ScalarVariable name="bridge.deflection[6]" valueReference="162" description="Deflection at x/L = 6/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[6]" valueReference="162" description="Deflection at x/L = 6/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 164 -->
-    <ScalarVariable name="bridge.deflection[7]" valueReference="163" description="Deflection at x/L = 7/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[7]" valueReference="163" description="Deflection at x/L = 7/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 165 -->
-    <ScalarVariable name="bridge.deflection[8]" valueReference="164" description="Deflection at x/L = 8/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[8]" valueReference="164" description="Deflection at x/L = 8/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 166 -->
-    <ScalarVariable name="bridge.deflection[9]" valueReference="165" description="Deflection at x/L = 9/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[9]" valueReference="165" description="Deflection at x/L = 9/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 167 -->
-    <ScalarVariable name="bridge.deflection[10]" valueReference="166" description="Deflection at x/L = 10/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[10]" valueReference="166" description="Deflection at x/L = 10/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 168 -->
-    <ScalarVariable name="bridge.deflection[11]" valueReference="167" description="Deflection at x/L = 11/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[11]" valueReference="167" description="Deflection at x/L = 11/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 169 -->
-    <ScalarVariable name="bridge.deflection[12]" valueReference="168" description="Deflection at x/L = 12/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[12]" valueReference="168" description="Deflection at x/L = 12/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 170 -->
-    <ScalarVariable name="bridge.deflection[13]" valueReference="169" description="Deflection at x/L = 13/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[13]" valueReference="169" description="Deflection at x/L = 13/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 171 -->
-    <ScalarVariable name="bridge.deflection[14]" valueReference="170" description="Deflection at x/L = 14/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[14]" valueReference="170" description="Deflection at x/L = 14/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 172 -->
-    <ScalarVariable name="bridge.deflection[15]" valueReference="171" description="Deflection at x/L = 15/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[15]" valueReference="171" description="Deflection at x/L = 15/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 173 -->
-    <ScalarVariable name="bridge.deflection[16]" valueReference="172" description="Deflection at x/L = 16/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[16]" valueReference="172" description="Deflection at x/L = 16/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 174 -->
-    <ScalarVariable name="bridge.deflection[17]" valueReference="173" description="Deflection at x/L = 17/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[17]" valueReference="173" description="Deflection at x/L = 17/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 175 -->
-    <ScalarVariable name="bridge.deflection[18]" valueReference="174" description="Deflection at x/L = 18/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[18]" valueReference="174" description="Deflection at x/L = 18/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 176 -->
-    <ScalarVariable name="bridge.deflection[19]" valueReference="175" description="Deflection at x/L = 19/20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bridge.deflection[19]" valueReference="175" description="Deflection at x/L = 19/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 177 -->
@@ -1154,6 +1154,14 @@
     <!-- Index 269 -->
     <ScalarVariable name="train.maxComfortRms" valueReference="268" description="Largest ISO 2631-1 W_k running r.m.s. of any mass over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 270 -->
+    <ScalarVariable name="ground.verticalDisplacementLeft" valueReference="269" description="Vertical displacement of the left tower (upward); the deck&apos;s end and the cable&apos;s follow it" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 271 -->
+    <ScalarVariable name="ground.verticalDisplacementRight" valueReference="270" description="Vertical displacement of the right tower (upward); the deck&apos;s end and the cable&apos;s follow it" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

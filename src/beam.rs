@@ -41,6 +41,48 @@ pub struct NaturalMode {
     pub mode_type: ModeType,
 }
 
+/// The towers' vertical displacements and rates at one time: the deck's ends follow them
+/// (towers axially rigid), and the deck's quasi-static deflection is the straight line between
+/// them (docs/INTERPRETATION.md, "Ground motion"); the sine modes carry the rest.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SupportMotion {
+    /// Left tower: vertical displacement (m, upward) and its rate (m/s).
+    pub left: (f64, f64),
+    /// Right tower: vertical displacement (m, upward) and its rate (m/s).
+    pub right: (f64, f64),
+}
+
+impl SupportMotion {
+    /// Whether both towers are at zero and still: the deck's dynamic part is then its whole
+    /// deflection, bit for bit.
+    pub fn is_still(&self) -> bool {
+        [self.left.0, self.left.1, self.right.0, self.right.1].iter().all(|x| *x == 0.0)
+    }
+
+    /// Whether every number is finite.
+    pub fn is_finite(&self) -> bool {
+        [self.left.0, self.left.1, self.right.0, self.right.1].iter().all(|x| x.is_finite())
+    }
+
+    /// The quasi-static height at x of a span `span` and its rate: the straight line between the
+    /// ends on the span, the ground on its side off it (the approaches follow their tower) (m,
+    /// m/s).
+    pub fn line_at(&self, x: f64, span: f64) -> (f64, f64) {
+        let s = (x / span).clamp(0.0, 1.0);
+        let (left, right) = (self.left, self.right);
+        (left.0 + s * (right.0 - left.0), left.1 + s * (right.1 - left.1))
+    }
+
+    /// The line's slope on the span, zero off it (1).
+    pub fn slope_at(&self, x: f64, span: f64) -> f64 {
+        if (0.0..=span).contains(&x) {
+            (self.right.0 - self.left.0) / span
+        } else {
+            0.0
+        }
+    }
+}
+
 /// Modal model of the suspended (or plain) beam: eq. (6) in Galerkin sine modes, its small
 /// kappa u'' int u term dropped as the paper does.
 #[derive(Clone, Debug, PartialEq)]
@@ -127,6 +169,19 @@ impl SuspendedBeam {
             let diagonal = if i == j { self.modal_stiffness(i, 0.0) } else { 0.0 };
             diagonal + coupling * self.cable_vector[i] * self.cable_vector[j]
         })
+    }
+
+    /// Sine coefficients of the quasi-static line of `support` and of its rate: the line
+    /// v0 (1 - x/L) + vL x/L projected on the modes, P_n = 2 (v0 - (-1)^n vL) / (n pi): the
+    /// participation of each mode in the support motion (4 / (n pi) for odd n and none for even
+    /// n when both ends move alike).
+    pub fn line_coefficients(&self, support: &SupportMotion, values: &mut [f64], rates: &mut [f64]) {
+        for (n, (value, rate)) in values.iter_mut().zip(rates.iter_mut()).enumerate() {
+            let weight = 2.0 / ((n + 1) as f64 * PI);
+            let sign = if n % 2 == 0 { 1.0 } else { -1.0 };
+            *value = weight * (support.left.0 + sign * support.right.0);
+            *rate = weight * (support.left.1 + sign * support.right.1);
+        }
     }
 
     /// Natural modes of the undamped coupled system, ascending in frequency.

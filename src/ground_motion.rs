@@ -1,4 +1,5 @@
-//! Horizontal ground displacement of the two towers (section 6.4, eqs. (4)-(7)).
+//! Ground displacement of the two towers: horizontal (section 6.4, eqs. (4)-(7)) and vertical
+//! (docs/INTERPRETATION.md, "Ground motion"), each component a `TowerMotion` of its own.
 //!
 //! Inputs arrive once per communication interval as a value and a rate at its start
 //! (first-order interpolation, as FMI's input derivatives give them): each interval is one
@@ -28,6 +29,28 @@ impl LinearInput {
     #[inline]
     pub fn at(&self, elapsed: f64) -> f64 {
         self.value + self.rate * elapsed
+    }
+}
+
+/// What the towers are given over one communication interval: each tower's horizontal
+/// displacement (eq. (4)) and its vertical one (upward), each linear from the interval's start.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct TowerInputs {
+    /// Left tower, horizontal (m).
+    pub left: LinearInput,
+    /// Right tower, horizontal (m; unused with a lag).
+    pub right: LinearInput,
+    /// Left tower, vertical (m, upward).
+    pub left_vertical: LinearInput,
+    /// Right tower, vertical (m, upward; unused with a lag).
+    pub right_vertical: LinearInput,
+}
+
+impl TowerInputs {
+    /// Every number of the inputs.
+    pub fn numbers(&self) -> [f64; 8] {
+        let [a, b, c, d] = [self.left, self.right, self.left_vertical, self.right_vertical];
+        [a.value, a.rate, b.value, b.rate, c.value, c.rate, d.value, d.rate]
     }
 }
 
@@ -188,16 +211,31 @@ impl TowerMotion {
     /// Without the tolerance the choice followed the last bit of the importer's time points,
     /// and with held inputs the two pieces differ by a whole input step.
     fn left_history(&self, t: f64) -> f64 {
+        self.left_history_motion(t).0
+    }
+
+    /// Left displacement and rate at a past or current time, as [`Self::left_history`] (m, m/s).
+    fn left_history_motion(&self, t: f64) -> (f64, f64) {
         let before = t - self.boundary_rounding(t);
         if before > self.start || (self.history.is_empty() && t >= self.start) {
-            return self.left_at(t);
+            return (self.left_at(t), self.left.rate);
         }
         let i = self.history.partition_point(|&(start, _)| start < before);
         match i.checked_sub(1).map(|i| self.history[i]) {
-            Some((start, input)) => input.at(t - start),
+            Some((start, input)) => (input.at(t - start), input.rate),
             // Before the first piece: at rest at its first value.
-            None => self.history.front().map_or(self.left.value, |(_, input)| input.value),
+            None => (self.history.front().map_or(self.left.value, |(_, input)| input.value), 0.0),
         }
+    }
+
+    /// Both towers' displacements and rates at t (m, m/s): of the current piece, the right one
+    /// with a lag from the left one's past.
+    pub fn motion_at(&self, t: f64) -> ((f64, f64), (f64, f64)) {
+        let right = match self.lag {
+            None => (self.right.at(t - self.start), self.right.rate),
+            Some(lag) => self.left_history_motion(t - lag),
+        };
+        ((self.left_at(t), self.left.rate), right)
     }
 }
 

@@ -4,8 +4,8 @@
 //! beam shaken by horizontal ground motion" as a plain, safe Rust library: a suspended beam
 //! by the linearised deflection theory in Galerkin sine modes, a train of EDS maglev masses
 //! with on-board hybrid LQR+PID control and a constraint rule base, guide-rail irregularity,
-//! and horizontal ground motion at the two towers with wave passage, advanced by Newmark's
-//! method with the incremental-iterative procedure.
+//! and ground motion at the two towers with wave passage, horizontal (the paper's) and vertical
+//! (this project's), advanced by Newmark's method with the incremental-iterative procedure.
 //!
 //! Where the paper is ambiguous the library follows `docs/INTERPRETATION.md` (the project's
 //! decisions); each module's documentation says which decision it implements, and the README's

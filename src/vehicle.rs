@@ -71,6 +71,11 @@ pub struct MassState {
     pub gap: f64,
     /// Gap rate dh/dt (m/s).
     pub gap_rate: f64,
+    /// The height the LQR refers y to (m): the guideway's quasi-static height under the mass,
+    /// 0 while the towers do not move vertically (docs/INTERPRETATION.md, "Ground motion").
+    pub reference_height: f64,
+    /// Its rate along the path (m/s).
+    pub reference_rate: f64,
 }
 
 impl MassState {
@@ -88,6 +93,8 @@ impl MassState {
             self.constraint_force,
             self.gap,
             self.gap_rate,
+            self.reference_height,
+            self.reference_rate,
         ]
         .iter()
         .all(|x| x.is_finite())
@@ -101,6 +108,9 @@ pub struct GuidewayMotion {
     pub height: f64,
     /// Its total rate dz/dt along the path (m/s).
     pub rate: f64,
+    /// Its quasi-static part under vertical support motion, height and rate (m, m/s): what the
+    /// LQR refers the mass's displacement to.
+    pub reference: (f64, f64),
 }
 
 /// Residuals and Jacobian of the two rows at an iterate.
@@ -143,6 +153,8 @@ impl MaglevUnit {
         let mut state = MassState {
             gap,
             gap_rate,
+            reference_height: guideway.reference.0,
+            reference_rate: guideway.reference.1,
             voltage_bias: self.resistance * self.nominal_ratio * gap,
             ..MassState::default()
         };
@@ -156,9 +168,11 @@ impl MaglevUnit {
         self.coupling * ratio * ratio
     }
 
-    /// LQR force g = -rho1 y - rho2 y' with the gains of eq. (19) (N).
+    /// LQR force g = -rho1 y - rho2 y' with the gains of eq. (19) (N), y measured from the
+    /// guideway's quasi-static height (`MassState::reference_height`).
     pub fn lqr_force(&self, s: &MassState) -> f64 {
-        -self.lqr_stiffness * s.displacement - self.lqr_damping * s.velocity
+        -self.lqr_stiffness * (s.displacement - s.reference_height)
+            - self.lqr_damping * (s.velocity - s.reference_rate)
     }
 
     /// Actuator force f = g + F_c on the mass, eq. (34) as docs/INTERPRETATION.md reads it (N).
@@ -200,7 +214,9 @@ impl MaglevUnit {
     /// with g of eq. (19), eq. (20): M y'' + rho2 y' + rho1 y - (G - p0) (N).
     pub fn force_residual(&self, s: &MassState) -> f64 {
         let ratio = self.nominal_ratio - s.error;
-        self.mass * s.acceleration + self.lqr_damping * s.velocity + self.lqr_stiffness * s.displacement
+        self.mass * s.acceleration
+            + self.lqr_damping * (s.velocity - s.reference_rate)
+            + self.lqr_stiffness * (s.displacement - s.reference_height)
             - (self.coupling * ratio * ratio - self.weight)
     }
 
@@ -253,6 +269,7 @@ pub fn apply_accelerations(
     s.error_rate = error.velocity(s.error_acceleration);
     s.gap = nominal_gap + s.displacement - guideway.height;
     s.gap_rate = s.velocity - guideway.rate;
+    (s.reference_height, s.reference_rate) = guideway.reference;
 }
 
 /// int e dt at the end of a step of h by the trapezoidal rule (A s/m).

@@ -58,9 +58,9 @@ const FLOORS: &[&[&str]] = &[
     &["parameters"],
     // What the parameters make: the cable, the rail, the controller's contract.
     &["cable", "irregularity", "control::limits", "control::lqr", "control::plan", "control::rule"],
-    &["beam", "control", "preview::tower_forecast"],
-    // The mass, the grid and its step, the guideway's forecast.
-    &["vehicle", "time_grid", "preview::guideway_forecast"],
+    &["beam", "control"],
+    // The mass, the grid and its step, the towers' and the guideway's forecasts.
+    &["vehicle", "time_grid", "preview::tower_forecast", "preview::guideway_forecast"],
     // The simulation's parts that are not the simulation, and the predictive layer.
     &["simulation::corrector", "simulation::crossing", "simulation::workspace", "preview::layer"],
     &["preview"],

@@ -1,6 +1,7 @@
 //! The guideway forecast of the predictive layer against the model itself: MG-1 at 218 km/h on
 //! a smooth rail with the ground still (so that nothing unknown lies ahead), forecast from the
 //! state at several times of the crossing and compared with the guideway the run then meets.
+use maglev_bridge::beam::SupportMotion;
 use maglev_bridge::preview::{GuidewayForecast, MovingLoad};
 use maglev_bridge::{LinearInput, Parameters, Simulation};
 
@@ -32,7 +33,8 @@ fn with_the_ground_still_the_forecast_meets_the_guideway_to_a_millimetre_at_the_
             })
             .collect();
         let state = sim.state();
-        forecast.run(sim.beam(), (&state.q, &state.qd), &loads, p.train.speed, |_| 0.0, |_| (0.0, 0.0));
+        let towers = (|_| 0.0, |_| SupportMotion::default());
+        forecast.run(sim.beam(), (&state.q, &state.qd), &loads, p.train.speed, towers, |_| (0.0, 0.0));
         let now: Vec<f64> = (0..k).map(|j| guideway(&sim, j)).collect();
         let mut ahead = sim.clone();
         for n in 1..=knots {

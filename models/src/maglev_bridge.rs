@@ -7,9 +7,9 @@
 //! - Parameters are the fields of [`Parameters`], in SI; their start values are the default
 //!   scenario (MG-1 at the first resonant speed, entering at 0.5 s so that the default
 //!   experiment shows a whole crossing; a record-driven study sets its own entry time).
-//! - Inputs: the two towers' horizontal displacements, with first-order input derivatives
-//!   where the standard has them (FMI 2.0 canInterpolateInputs). A derivative holds for the
-//!   next step only.
+//! - Inputs: the two towers' horizontal displacements and, last in the table, their vertical
+//!   ones, with first-order input derivatives where the standard has them (FMI 2.0
+//!   canInterpolateInputs). A derivative holds for the next step only.
 //! - Outputs after each step: per vehicle slot, beam stations, cable, crossing maxima, solver.
 //!   No output depends directly on an input at the same communication point.
 //! - A step that closes a gap or does not converge is discarded (fmi2Discard) at the last
@@ -19,6 +19,7 @@ use fmu_model::{
     decode_state, encode_state, si, Capabilities, DefaultExperiment, Experiment, Initial, Model, ModelError,
     ModelInfo, StepError, StepInfo, Table, UnitDefinition, VarType, Variable,
 };
+use maglev_bridge::ground_motion::TowerInputs;
 use maglev_bridge::parameter_ranges::{self as ranges, ParameterRange};
 use maglev_bridge::parameters::{LoadModel, Parameters, MAX_MASSES};
 use maglev_bridge::simulation::{DynamicState, MassOutput, Simulation, SolverError, STATIONS};
@@ -71,8 +72,8 @@ pub const SCENARIO_ENTRY_TIME: f64 = 0.5;
 /// reported quantities and `solver.exactBeam` on another; 4: both; 5: the predictive
 /// constraint layer's parameters and its count of plans that failed; 6: the first-order hold of
 /// inputs given without their derivative, and since when the tower inputs rest; 7: the predictive
-/// layer's ride target).
-const STATE_VERSION: u32 = 7;
+/// layer's ride target; 8: the towers' vertical inputs and motion).
+const STATE_VERSION: u32 = 8;
 
 /// The default scenario's parameters: MG-1 at v_res,1, wave speed 1000 m/s, wave passage.
 pub fn scenario() -> Parameters {
@@ -213,6 +214,7 @@ fn build_table(slots: usize) -> Table<Access> {
     crossing_maxima(&mut t);
     solver_outputs(&mut t);
     converged_quantities(&mut t, slots);
+    vertical_inputs(&mut t);
     t.table
 }
 
@@ -616,6 +618,19 @@ fn inputs(t: &mut TableBuilder) {
     }
 }
 
+/// The towers' vertical displacements, after every other variable so that the value
+/// references of the earlier ones stay as they were.
+fn vertical_inputs(t: &mut TableBuilder) {
+    for (i, side) in ["Left", "Right"].into_iter().enumerate() {
+        let name = format!("ground.verticalDisplacement{side}");
+        let v = Variable::input(t.next_vr(), name, 0.0).unit(si::M).describe(format!(
+            "Vertical displacement of the {} tower (upward); the deck's end and the cable's follow it",
+            side.to_lowercase()
+        ));
+        t.push(v, Access::Input(2 + i));
+    }
+}
+
 /// The outputs of each vehicle slot.
 fn vehicle_outputs(t: &mut TableBuilder, slots: usize) {
     type MassRead = (&'static str, UnitDefinition, &'static str, fn(&MassOutput) -> f64);
@@ -658,7 +673,7 @@ fn beam_outputs(t: &mut TableBuilder) {
         "bridge.midspanDeflection",
         VarType::Real,
         Some(si::M),
-        "Deflection u(L/2) (upward)",
+        "Deflection u(L/2), upward from the state at rest: with the towers' vertical motion",
         Access::Real(|s| s.deflection_at(s.beam().span / 2.0)),
     );
     t.output(
@@ -674,7 +689,7 @@ fn beam_outputs(t: &mut TableBuilder) {
             &format!("bridge.deflection[{}]", j + 1),
             VarType::Real,
             Some(si::M),
-            &format!("Deflection {x}"),
+            &format!("Deflection {x}, upward from the state at rest: with the towers' vertical motion"),
             Access::Station(j, |s, j| s.station_deflection(j)),
         );
     }
@@ -819,7 +834,7 @@ struct SavedState {
     slots: usize,
     parameters: Parameters,
     start_time: f64,
-    inputs: [TowerInput; 2],
+    inputs: [TowerInput; 4],
     simulation: Option<DynamicState>,
 }
 
@@ -854,7 +869,8 @@ pub struct MaglevBridge<const SLOTS: usize> {
     table: Arc<Table<Access>>,
     parameters: Parameters,
     start_time: f64,
-    inputs: [TowerInput; 2],
+    /// Horizontal left, right, vertical left, right.
+    inputs: [TowerInput; 4],
     /// The running simulation, from fmi2ExitInitializationMode on.
     simulation: Option<Simulation>,
     /// In initialization mode: the simulation of the current parameters and start time, built
@@ -930,7 +946,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
         let mut info = ModelInfo::new("MaglevBridge", "MaglevBridge");
         info.description = Some(
             "EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension \
-             bridge shaken by horizontal ground motion (Yau's model; see documentation/index.html)"
+             bridge shaken by horizontal and vertical ground motion (Yau's model, with vertical support motion; see documentation/index.html)"
                 .into(),
         );
         info.version = Some(env!("CARGO_PKG_VERSION").into());
@@ -965,7 +981,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
             table: Arc::new(build_table(SLOTS)),
             parameters: scenario(),
             start_time: 0.0,
-            inputs: [TowerInput::default(); 2],
+            inputs: [TowerInput::default(); 4],
             simulation: None,
             prepared: OnceCell::new(),
             derived: OnceCell::new(),
@@ -1083,9 +1099,11 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
     fn do_step(&mut self, current_time: f64, step: f64) -> Result<StepInfo, StepError> {
         let sim = self.simulation.as_mut().ok_or_else(|| ModelError::new("the model is not initialized"))?;
         let extrapolate = self.parameters.ground.extrapolate_held_inputs;
-        let [left, right] = self.inputs.map(|input| input.over_step(current_time, extrapolate));
+        let [left, right, left_vertical, right_vertical] =
+            self.inputs.map(|input| input.over_step(current_time, extrapolate));
+        let towers = TowerInputs { left, right, left_vertical, right_vertical };
         // One clock: the simulation ends exactly where the layer says the FMU time is.
-        let result = sim.advance_to(current_time + step, left, right);
+        let result = sim.advance_ground_to(current_time + step, towers);
         for input in &mut self.inputs {
             if result.is_ok() {
                 input.last = Some((current_time, input.value));

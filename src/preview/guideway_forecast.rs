@@ -19,7 +19,7 @@
 //! positions, the rail) is an idealisation: a vehicle would have to estimate it from
 //! measurements and a model of the bridge. docs/INTERPRETATION.md says so.
 
-use crate::beam::{mode_shapes, SuspendedBeam};
+use crate::beam::{mode_shapes, SupportMotion, SuspendedBeam};
 use crate::dot_product::{dot, dot_pair};
 use crate::matrix_exponential::{exponential, Norm};
 use nalgebra::SymmetricEigen;
@@ -54,6 +54,8 @@ pub struct GuidewayForecast {
     q: Vec<f64>,
     sines: Vec<f64>,
     slopes: Vec<f64>,
+    /// Sine coefficients of the vertical support line and of its rate (m, m/s).
+    line: (Vec<f64>, Vec<f64>),
     /// Heights under mass k at knot j (m), index k K + j (knot j at t + (j + 1) dt).
     heights: Vec<f64>,
     /// Guideway rate under each mass at the last knot (m/s).
@@ -84,6 +86,7 @@ impl GuidewayForecast {
             q: vec![0.0; n],
             sines: vec![0.0; n],
             slopes: vec![0.0; n],
+            line: (vec![0.0; n], vec![0.0; n]),
             heights: vec![0.0; masses * knots],
             final_rates: vec![0.0; masses],
         }
@@ -104,82 +107,160 @@ impl GuidewayForecast {
         self.final_rates[k]
     }
 
-    /// Forecasts from the modal state (q, q') now: `separation(tau)` is the tower separation
-    /// tau seconds ahead (m), `rail(x)` the rail's height and slope at x, `speed` the train's.
+    /// Forecasts from the modal state (q, q') now: `towers` gives the tower separation (m) and
+    /// the towers' vertical motion tau seconds ahead, `rail(x)` the rail's height and slope at
+    /// x, `speed` is the train's. Under vertical support motion the modal state is the
+    /// deflection less the line between the deck's ends (`SupportMotion`, its value now is the
+    /// one the state is measured from): the natural modes then carry the whole deflection
+    /// z = q + P v, loaded by the line's stiffness and damping forces, and the guideway is the
+    /// line plus what z has above it.
     pub fn run(
         &mut self,
         beam: &SuspendedBeam,
         (q, qd): (&[f64], &[f64]),
         masses: &[MovingLoad],
         speed: f64,
-        separation: impl Fn(f64) -> f64,
+        (separation, vertical): (impl Fn(f64) -> f64, impl Fn(f64) -> SupportMotion),
         rail: impl Fn(f64) -> (f64, f64),
     ) {
+        let half = 0.5 * self.knot;
+        let moving = (0..=2 * self.knots).any(|i| !vertical(i as f64 * half).is_still());
+        let line = |tau: f64| moving.then(|| vertical(tau));
+        self.start(beam, (q, qd), line(0.0));
+        for j in 0..self.knots {
+            let middle = (j as f64 + 0.5) * self.knot;
+            self.knot_forces(beam, masses, speed, (separation(middle), line(middle)), middle);
+            self.advance_knot(beam.modes());
+            let end = (j + 1) as f64 * self.knot;
+            self.knot_heights(beam, (masses, speed), j, line(end), &rail);
+        }
+    }
+
+    /// The natural coordinates now: of q, or of the whole deflection z = q + P v on the line
+    /// `line`.
+    fn start(&mut self, beam: &SuspendedBeam, (q, qd): (&[f64], &[f64]), line: Option<SupportMotion>) {
         let n = beam.modes();
+        let (q, qd) = match line {
+            None => (q, qd),
+            Some(line) => {
+                beam.line_coefficients(&line, &mut self.line.0, &mut self.line.1);
+                for i in 0..n {
+                    self.q[i] = q[i] + self.line.0[i];
+                    self.force[i] = qd[i] + self.line.1[i];
+                }
+                (&self.q[..], &self.force[..])
+            }
+        };
         for m in 0..n {
             let mode = &self.to_modes[m * n..(m + 1) * n];
             (self.eta[m], self.eta_rate[m]) = (dot(mode, q), dot(mode, qd));
         }
-        let scale = 2.0 / beam.span;
-        let theta = std::f64::consts::PI / beam.span;
+    }
+
+    /// The generalised forces of eq. (38) per unit mass in the knot's middle, `middle` seconds
+    /// ahead, for the tower separation and the vertical `line` then: the support forcing, the
+    /// masses' loads at their positions then and, under vertical support motion, the line's
+    /// stiffness and damping forces K P v + c P v'.
+    fn knot_forces(
+        &mut self,
+        beam: &SuspendedBeam,
+        masses: &[MovingLoad],
+        speed: f64,
+        (separation, line): (f64, Option<SupportMotion>),
+        middle: f64,
+    ) {
+        let (scale, theta) = (2.0 / beam.span, std::f64::consts::PI / beam.span);
         let mass_per_length = beam.mass_per_length;
-        for j in 0..self.knots {
-            // The generalised forces of eq. (38) in the knot's middle, per unit mass.
-            let middle = (j as f64 + 0.5) * self.knot;
-            let support = beam.support_forcing() * separation(middle) / mass_per_length;
-            for (f, b) in self.force.iter_mut().zip(&beam.cable_vector) {
-                *f = support * b;
-            }
-            for load in masses {
-                let x = load.position + speed * middle;
-                if (0.0..=beam.span).contains(&x) {
-                    mode_shapes(x * theta, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
-                    let weight = scale * load.load / mass_per_length;
-                    for (f, s) in self.force.iter_mut().zip(&self.sines) {
-                        *f -= weight * s;
-                    }
+        let support = beam.support_forcing() * separation / mass_per_length;
+        for (f, b) in self.force.iter_mut().zip(&beam.cable_vector) {
+            *f = support * b;
+        }
+        for load in masses {
+            let x = load.position + speed * middle;
+            if (0.0..=beam.span).contains(&x) {
+                mode_shapes(x * theta, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
+                let weight = scale * load.load / mass_per_length;
+                for (f, s) in self.force.iter_mut().zip(&self.sines) {
+                    *f -= weight * s;
                 }
             }
-            // Each natural mode over the knot, exactly, about its static response g / omega^2.
-            for m in 0..n {
-                let g = dot(&self.to_modes[m * n..(m + 1) * n], &self.force);
-                let w2 = self.squared_frequency[m];
-                let resting = if w2 > 0.0 { g / w2 } else { 0.0 };
-                let [a, b, c, d] = self.transition[m];
-                let (x, v) = (self.eta[m] - resting, self.eta_rate[m]);
-                self.eta[m] = resting + a * x + b * v;
-                self.eta_rate[m] = c * x + d * v;
+        }
+        if let Some(line) = line {
+            beam.line_coefficients(&line, &mut self.line.0, &mut self.line.1);
+            let cable = beam.cable_coupling() * dot(&beam.cable_vector, &self.line.0);
+            for i in 0..beam.modes() {
+                let stiffness = beam.modal_stiffness(i, 0.0) * self.line.0[i] + cable * beam.cable_vector[i];
+                self.force[i] += (stiffness + beam.damping * self.line.1[i]) / mass_per_length;
             }
-            // q = V eta, then the guideway under each mass at the knot's end.
+        }
+    }
+
+    /// Each natural mode over a knot, exactly, about its static response g / omega^2.
+    fn advance_knot(&mut self, n: usize) {
+        for m in 0..n {
+            let g = dot(&self.to_modes[m * n..(m + 1) * n], &self.force);
+            let w2 = self.squared_frequency[m];
+            let resting = if w2 > 0.0 { g / w2 } else { 0.0 };
+            let [a, b, c, d] = self.transition[m];
+            let (x, v) = (self.eta[m] - resting, self.eta_rate[m]);
+            self.eta[m] = resting + a * x + b * v;
+            self.eta_rate[m] = c * x + d * v;
+        }
+    }
+
+    /// The guideway under each mass at the end of knot j: q = V eta (less the `line`'s
+    /// coefficients under vertical support motion), its height there plus the line's, and at
+    /// the last knot its rate.
+    fn knot_heights(
+        &mut self,
+        beam: &SuspendedBeam,
+        (masses, speed): (&[MovingLoad], f64),
+        j: usize,
+        line: Option<SupportMotion>,
+        rail: &impl Fn(f64) -> (f64, f64),
+    ) {
+        let n = beam.modes();
+        let theta = std::f64::consts::PI / beam.span;
+        for i in 0..n {
+            self.q[i] = dot(&self.to_sines[i * n..(i + 1) * n], &self.eta);
+        }
+        let last = j + 1 == self.knots;
+        if last {
+            // The modal velocities at the horizon, for the guideway rate there.
             for i in 0..n {
-                self.q[i] = dot(&self.to_sines[i * n..(i + 1) * n], &self.eta);
+                self.force[i] = dot(&self.to_sines[i * n..(i + 1) * n], &self.eta_rate);
             }
-            let end = (j + 1) as f64 * self.knot;
-            let last = j + 1 == self.knots;
-            if last {
-                // The modal velocities at the horizon, for the guideway rate there.
-                for i in 0..n {
-                    self.force[i] = dot(&self.to_sines[i * n..(i + 1) * n], &self.eta_rate);
-                }
+        }
+        if let Some(line) = line {
+            beam.line_coefficients(&line, &mut self.line.0, &mut self.line.1);
+            for i in 0..n {
+                self.q[i] -= self.line.0[i];
+                self.force[i] -= self.line.1[i];
             }
-            for (k, load) in masses.iter().enumerate() {
-                let x = load.position + speed * end;
-                let (r, r_x) = rail(x);
-                let (mut u, mut rate) = (0.0, 0.0);
-                if (0.0..=beam.span).contains(&x) {
-                    mode_shapes(x * theta, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
-                    if last {
-                        let (height, slope) = dot_pair(&self.sines, &self.slopes, &self.q);
-                        u = height;
-                        rate = dot(&self.sines, &self.force) + speed * slope;
-                    } else {
-                        u = dot(&self.sines, &self.q);
-                    }
-                }
-                self.heights[k * self.knots + j] = u - r;
+        }
+        let end = (j + 1) as f64 * self.knot;
+        for (k, load) in masses.iter().enumerate() {
+            let x = load.position + speed * end;
+            let (r, r_x) = rail(x);
+            let (mut u, mut rate) = (0.0, 0.0);
+            if (0.0..=beam.span).contains(&x) {
+                mode_shapes(x * theta, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
                 if last {
-                    self.final_rates[k] = rate - speed * r_x;
+                    let (height, slope) = dot_pair(&self.sines, &self.slopes, &self.q);
+                    u = height;
+                    rate = dot(&self.sines, &self.force) + speed * slope;
+                } else {
+                    u = dot(&self.sines, &self.q);
                 }
+            }
+            if let Some(line) = line {
+                let (height, line_rate) = line.line_at(x, beam.span);
+                u += height;
+                rate += line_rate + speed * line.slope_at(x, beam.span);
+            }
+            self.heights[k * self.knots + j] = u - r;
+            if last {
+                self.final_rates[k] = rate - speed * r_x;
             }
         }
     }

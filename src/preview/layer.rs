@@ -3,13 +3,13 @@
 //! `preview` say how).
 
 use super::guideway_forecast::{GuidewayForecast, MovingLoad};
-use super::tower_forecast::separation_forecast;
+use super::tower_forecast::{separation_forecast, vertical_forecast};
 use super::tuning::{
     BACKSTOP_AUTHORITY, BAND_MARGIN, CEILING, FORECAST_DRIFT, JERK_PEAK_ALLOWANCE, MAX_MARGIN, MIN_MARGIN,
     PREVIEW_KNOTS, REST_FADE, REST_RESERVE,
 };
 use super::viability::{Corridor, Reach, ViabilityKernel, ANY_MOVE};
-use crate::beam::SuspendedBeam;
+use crate::beam::{SupportMotion, SuspendedBeam};
 use crate::control::{ConstraintLimits, Plan};
 use crate::ground_motion::TowerMotion;
 use crate::irregularity::RailProfile;
@@ -35,8 +35,12 @@ pub(crate) struct PreviewView<'a> {
     pub front: f64,
     /// The train's speed (m/s).
     pub speed: f64,
-    /// The towers' inputs so far.
+    /// The towers' inputs so far, horizontal.
     pub ground: &'a TowerMotion,
+    /// The towers' inputs so far, vertical.
+    pub vertical: &'a TowerMotion,
+    /// The towers' vertical motion the modal state is measured from.
+    pub support: SupportMotion,
     /// The rail profile.
     pub profile: &'a RailProfile,
     /// The control parameters.
@@ -133,17 +137,23 @@ impl PreviewLayer {
             load.position = view.front - offset;
             load.load = (view.beam_load)(s);
         }
-        let (t, ground, profile) = (view.time, view.ground, view.profile);
+        let (t, ground, vertical, profile) = (view.time, view.ground, view.vertical, view.profile);
+        let support = view.support;
         self.forecast.run(
             view.beam,
             view.modal,
             &self.loads,
             view.speed,
-            |ahead| separation_forecast(ground, t, ahead),
+            (
+                |ahead| separation_forecast(ground, t, ahead),
+                |ahead| if ahead > 0.0 { vertical_forecast(vertical, t, ahead) } else { support },
+            ),
             |x| profile.at(x),
         );
         let band = view.control.gap_band;
-        let activity = libm::exp(-ground.at_rest_for(t) / REST_FADE);
+        // The inputs whose future is unknown rest once both components do.
+        let rest = ground.at_rest_for(t).min(vertical.at_rest_for(t));
+        let activity = libm::exp(-rest / REST_FADE);
         let knot = self.forecast.knot();
         for (j, half) in self.half_bands.iter_mut().enumerate() {
             *half = band - margin(band, (j + 1) as f64 * knot, activity);

@@ -4,6 +4,7 @@
 //! first L / c of the horizon.
 
 use super::tuning::ACCELERATION_MEMORY;
+use crate::beam::SupportMotion;
 use crate::ground_motion::TowerMotion;
 
 /// The left tower's displacement `ahead` seconds after t extrapolated to second order from what
@@ -14,6 +15,11 @@ use crate::ground_motion::TowerMotion;
 /// forecast does not depend on how the importer feeds the input. Without a lag there is no
 /// history and the extrapolation is the current piece.
 pub fn left_extrapolated(ground: &TowerMotion, t: f64, ahead: f64) -> f64 {
+    left_extrapolated_motion(ground, t, ahead).0
+}
+
+/// [`left_extrapolated`] and its rate (m, m/s).
+fn left_extrapolated_motion(ground: &TowerMotion, t: f64, ahead: f64) -> (f64, f64) {
     let piece = ground.piece();
     let (start, left) = (piece.start, piece.left);
     let elapsed = t + ahead - start;
@@ -36,8 +42,9 @@ pub fn left_extrapolated(ground: &TowerMotion, t: f64, ahead: f64) -> f64 {
         (_, _, rate) => (rate, 0.0),
     };
     let memory = ACCELERATION_MEMORY;
-    let faded = memory * (elapsed - memory * (1.0 - libm::exp(-elapsed / memory)));
-    left.value + rate * elapsed + acceleration * faded
+    let fading = 1.0 - libm::exp(-elapsed / memory);
+    let faded = memory * (elapsed - memory * fading);
+    (left.value + rate * elapsed + acceleration * faded, rate + acceleration * memory * fading)
 }
 
 /// The tower separation `ahead` seconds after t as far as it is known at t (m): the right
@@ -50,6 +57,18 @@ pub fn separation_forecast(ground: &TowerMotion, t: f64, ahead: f64) -> f64 {
         None => ground.right_at(t + ahead),
     };
     right - left_extrapolated(ground, t, ahead)
+}
+
+/// The towers' vertical motion `ahead` seconds after t as far as it is known at t, as
+/// [`separation_forecast`] knows the horizontal: the right tower's lagged past exactly, the
+/// left one (and the right beyond the lag) extrapolated.
+pub fn vertical_forecast(vertical: &TowerMotion, t: f64, ahead: f64) -> SupportMotion {
+    let right = match vertical.lag() {
+        Some(lag) if ahead <= lag => vertical.motion_at(t + ahead).1,
+        Some(lag) => left_extrapolated_motion(vertical, t, ahead - lag),
+        None => vertical.motion_at(t + ahead).1,
+    };
+    SupportMotion { left: left_extrapolated_motion(vertical, t, ahead), right }
 }
 
 #[cfg(test)]

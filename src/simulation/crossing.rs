@@ -2,7 +2,7 @@
 //! running maxima over the crossing window and the filters of the reported quantities
 //! (`outputs` computes them).
 
-use crate::beam::SuspendedBeam;
+use crate::beam::{SupportMotion, SuspendedBeam};
 use crate::control::Rule;
 use crate::filters::{self, Cascade};
 use crate::newmark::DenseOutput;
@@ -81,6 +81,8 @@ pub(crate) struct StateView<'a> {
     pub qdd: &'a [f64],
     /// The masses.
     pub masses: &'a [MassState],
+    /// The towers' vertical motion: the modal state is the deflection less its line.
+    pub support: SupportMotion,
 }
 
 /// The state at a communication time between two grid nodes, interpolated in the grid step
@@ -93,6 +95,7 @@ pub(crate) struct PointState {
     qd: Vec<f64>,
     qdd: Vec<f64>,
     masses: Vec<MassState>,
+    support: SupportMotion,
 }
 
 impl PointState {
@@ -104,18 +107,26 @@ impl PointState {
             qd: vec![0.0; n],
             qdd: vec![0.0; n],
             masses: vec![MassState::default(); k],
+            support: SupportMotion::default(),
         }
     }
 
     /// Its values.
     pub fn view(&self) -> StateView<'_> {
-        StateView { q: &self.q, qd: &self.qd, qdd: &self.qdd, masses: &self.masses }
+        StateView { q: &self.q, qd: &self.qd, qdd: &self.qdd, masses: &self.masses, support: self.support }
     }
 
     /// The state at `dense`'s place in the step from `start` to `end`: each displacement and
     /// velocity by the cubic of its values and rates at both ends, each acceleration linearly,
-    /// the gap by its cubic and the gap rate as that cubic's rate, the rule of the step.
-    pub fn interpolate(&mut self, dense: &DenseOutput, start: StateView<'_>, end: StateView<'_>) {
+    /// the gap by its cubic and the gap rate as that cubic's rate, the rule of the step; the
+    /// towers' vertical motion is `support`, theirs at that time.
+    pub fn interpolate(
+        &mut self,
+        dense: &DenseOutput,
+        (start, end): (StateView<'_>, StateView<'_>),
+        support: SupportMotion,
+    ) {
+        self.support = support;
         for i in 0..self.q.len() {
             self.q[i] = dense.value((start.q[i], start.qd[i]), (end.q[i], end.qd[i]));
             self.qd[i] = dense.value((start.qd[i], start.qdd[i]), (end.qd[i], end.qdd[i]));
@@ -136,6 +147,8 @@ impl PointState {
             m.rule = b.rule;
             m.gap = dense.value((a.gap, a.gap_rate), (b.gap, b.gap_rate));
             m.gap_rate = dense.rate((a.gap, a.gap_rate), (b.gap, b.gap_rate));
+            m.reference_height = dense.linear(a.reference_height, b.reference_height);
+            m.reference_rate = dense.linear(a.reference_rate, b.reference_rate);
         }
     }
 }

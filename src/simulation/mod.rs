@@ -47,10 +47,10 @@ mod outputs;
 mod step;
 mod workspace;
 
-use crate::beam::{ExactModes, SuspendedBeam};
+use crate::beam::{ExactModes, SupportMotion, SuspendedBeam};
 use crate::control::ConstraintLimits;
 use crate::dot_product::dot;
-use crate::ground_motion::{InputPiece, LinearInput, TowerMotion};
+use crate::ground_motion::{InputPiece, LinearInput, TowerInputs, TowerMotion};
 use crate::irregularity::RailProfile;
 use crate::parameters::{ParameterError, Parameters};
 use crate::preview::PreviewLayer;
@@ -178,8 +178,13 @@ pub struct DynamicState {
     pub qdd: Vec<f64>,
     /// The masses at that node.
     pub masses: Vec<MassState>,
-    /// Ground-motion inputs and history.
+    /// Ground-motion inputs and history, horizontal.
     pub ground: TowerMotion,
+    /// Ground-motion inputs and history, vertical (upward).
+    pub vertical: TowerMotion,
+    /// The towers' vertical motion at the last node: the beam's modal state there is the
+    /// deflection less the straight line between its ends (docs/INTERPRETATION.md).
+    pub support: SupportMotion,
     /// Crossing maxima.
     pub maxima: CrossingMaxima,
     /// Convergence of the last interval.
@@ -207,6 +212,8 @@ impl DynamicState {
             qdd: vec![0.0; n],
             masses: vec![MassState::default(); k],
             ground: TowerMotion::new(lag, start),
+            vertical: TowerMotion::new(lag, start),
+            support: SupportMotion::default(),
             // Before the crossing window the gap extremes are the nominal gap, not 0.
             maxima: CrossingMaxima { min_gap: nominal_gap, max_gap: nominal_gap, ..Default::default() },
             report: StepReport::default(),
@@ -314,7 +321,7 @@ impl Simulation {
         }
         sim.place_masses(start);
         for i in 0..k {
-            let guideway = sim.guideway_motion(i, &sim.state.q, &sim.state.qd);
+            let guideway = sim.guideway_motion(i, (&sim.state.q, &sim.state.qd), sim.state.support);
             sim.state.masses[i] = sim.unit.rest_state(guideway);
         }
         sim.settle_beam_accelerations();
@@ -337,6 +344,8 @@ impl Simulation {
             && s.q.iter().chain(&s.qd).chain(&s.qdd).all(|x| x.is_finite())
             && s.masses.iter().all(MassState::is_finite)
             && s.ground.is_finite()
+            && s.vertical.is_finite()
+            && s.support.is_finite()
             && s.maxima.is_finite();
         let refused = || ParameterError {
             name: "state",
@@ -442,6 +451,7 @@ impl Simulation {
                 qd: &self.state.qd,
                 qdd: &self.state.qdd,
                 masses: &self.state.masses,
+                support: self.state.support,
             }
         }
     }
@@ -467,13 +477,20 @@ impl Simulation {
     }
 
     /// Advances to the time `end` (after `time()`), which becomes the new time exactly: for a
-    /// master whose own clock is the reference.
+    /// master whose own clock is the reference. The towers do not move vertically.
     pub fn advance_to(
         &mut self,
         end: f64,
         left: LinearInput,
         right: LinearInput,
     ) -> Result<StepReport, SolverError> {
+        self.advance_ground_to(end, TowerInputs { left, right, ..TowerInputs::default() })
+    }
+
+    /// Advances to the time `end` as [`Self::advance_to`], the towers moving horizontally and
+    /// vertically as `inputs` say.
+    pub fn advance_ground_to(&mut self, end: f64, inputs: TowerInputs) -> Result<StepReport, SolverError> {
+        let TowerInputs { left, right, left_vertical, right_vertical } = inputs;
         if !(end.is_finite() && end > self.state.time) {
             return Err(SolverError::InvalidInput(format!(
                 "communication point {end} s is not after the time {} s",
@@ -483,6 +500,12 @@ impl Simulation {
         let inputs = [left.value, left.rate, right.value, right.rate];
         if inputs.iter().any(|v| !v.is_finite()) {
             return Err(SolverError::InvalidInput(format!("ground input {inputs:?} is not finite")));
+        }
+        let vertical = [left_vertical.value, left_vertical.rate, right_vertical.value, right_vertical.rate];
+        if vertical.iter().any(|v| !v.is_finite()) {
+            return Err(SolverError::InvalidInput(format!(
+                "vertical ground input {vertical:?} is not finite"
+            )));
         }
         let (grid, first) = (self.grid(), self.state.node);
         let target = grid.locate(end);
@@ -498,8 +521,9 @@ impl Simulation {
         if let Some(&k) = [first, last].iter().find(|&&k| !grid.resolves(k)) {
             return Err(SolverError::TimeStalled { time: grid.node_time(k), step: grid.step });
         }
-        let before = self.state.ground.piece();
+        let before = (self.state.ground.piece(), self.state.vertical.piece());
         self.state.ground.set_inputs(self.state.time, left, right);
+        self.state.vertical.set_inputs(self.state.time, left_vertical, right_vertical);
         let mut report = StepReport::default();
         while self.state.node < last {
             match self.grid_step() {
@@ -521,12 +545,12 @@ impl Simulation {
     }
 
     /// Leaves the state at the last grid node reached since node `first`, or as it was before
-    /// the call (`before` its input piece) when none was.
+    /// the call (`before` its input pieces, horizontal and vertical) when none was.
     fn fail(
         &mut self,
         error: SolverError,
         first: u64,
-        before: InputPiece,
+        before: (InputPiece, InputPiece),
         report: StepReport,
     ) -> SolverError {
         self.ahead = None;
@@ -535,7 +559,8 @@ impl Simulation {
             self.point.active = false;
             self.state.report = report;
         } else {
-            self.state.ground.revert_to(before);
+            self.state.ground.revert_to(before.0);
+            self.state.vertical.revert_to(before.1);
         }
         error
     }

@@ -4,6 +4,7 @@
 
 use super::crossing::{CrossingMaxima, MassOutput, STATIONS};
 use super::Simulation;
+use crate::beam::SupportMotion;
 use crate::dot_product::dot;
 use crate::filters::Cascade;
 
@@ -57,7 +58,9 @@ impl Simulation {
         sample.max_comfort_rms = largest_rms;
         for (j, row) in self.station_sines.chunks(n).enumerate() {
             sample.max_beam_acceleration[j] = dot(row, &self.state.qdd).abs();
-            sample.max_beam_deflection[j] = dot(row, &self.state.q).abs();
+            let line =
+                Line::Height.at(self.state.support, ((j + 1) as f64 / 20.0 * self.beam.span, self.beam.span));
+            sample.max_beam_deflection[j] = with_line(dot(row, &self.state.q), line).abs();
             sample.max_deck_acceleration[j] = self.state.filters.deck_acceleration[j].abs();
         }
         self.state.maxima.merge(&sample);
@@ -90,12 +93,14 @@ impl Simulation {
 
     /// Beam deflection u(x) (m, upward).
     pub fn deflection_at(&self, x: f64) -> f64 {
-        self.beam.evaluate(self.outputs().q, x)
+        let view = self.outputs();
+        with_line(self.beam.evaluate(view.q, x), Line::Height.at(view.support, (x, self.beam.span)))
     }
 
     /// Beam velocity du/dt at x (m/s).
     pub fn velocity_at(&self, x: f64) -> f64 {
-        self.beam.evaluate(self.outputs().qd, x)
+        let view = self.outputs();
+        with_line(self.beam.evaluate(view.qd, x), Line::Rate.at(view.support, (x, self.beam.span)))
     }
 
     /// Beam acceleration d2u/dt2 at x (m/s^2).
@@ -105,45 +110,53 @@ impl Simulation {
 
     /// Deflection at the stations x/L = j/20, j = 1..19 (m).
     pub fn station_deflections(&self) -> [f64; STATIONS] {
-        self.stations(self.outputs().q)
+        self.stations(self.outputs().q, Line::Height)
     }
 
     /// Velocity at the stations x/L = j/20, j = 1..19 (m/s).
     pub fn station_velocities(&self) -> [f64; STATIONS] {
-        self.stations(self.outputs().qd)
+        self.stations(self.outputs().qd, Line::Rate)
     }
 
     /// Acceleration at the stations x/L = j/20, j = 1..19 (m/s^2).
     pub fn station_accelerations(&self) -> [f64; STATIONS] {
-        self.stations(self.outputs().qdd)
+        self.stations(self.outputs().qdd, Line::Neither)
     }
 
     /// Deflection at station x/L = (j + 1)/20 (m).
     pub fn station_deflection(&self, j: usize) -> f64 {
-        self.station(j, self.outputs().q)
+        self.station(j, self.outputs().q, Line::Height)
     }
 
     /// Velocity at station x/L = (j + 1)/20 (m/s).
     pub fn station_velocity(&self, j: usize) -> f64 {
-        self.station(j, self.outputs().qd)
+        self.station(j, self.outputs().qd, Line::Rate)
     }
 
     /// Acceleration at station x/L = (j + 1)/20 (m/s^2).
     pub fn station_acceleration(&self, j: usize) -> f64 {
-        self.station(j, self.outputs().qdd)
+        self.station(j, self.outputs().qdd, Line::Neither)
     }
 
-    /// Modal values summed at station j.
-    fn station(&self, j: usize, values: &[f64]) -> f64 {
+    /// Modal values summed at station j, with the `line`'s part of the support motion.
+    fn station(&self, j: usize, values: &[f64], line: Line) -> f64 {
         let n = self.beam.modes();
-        dot(&self.station_sines[j * n..(j + 1) * n], values)
+        let x = (j + 1) as f64 / 20.0 * self.beam.span;
+        with_line(
+            dot(&self.station_sines[j * n..(j + 1) * n], values),
+            line.at(self.outputs().support, (x, self.beam.span)),
+        )
     }
 
     /// Modal values summed at every station.
-    fn stations(&self, values: &[f64]) -> [f64; STATIONS] {
+    fn stations(&self, values: &[f64], line: Line) -> [f64; STATIONS] {
         let mut out = [0.0; STATIONS];
-        for (o, row) in out.iter_mut().zip(self.station_sines.chunks(self.beam.modes())) {
-            *o = dot(row, values);
+        let support = self.outputs().support;
+        for (j, (o, row)) in out.iter_mut().zip(self.station_sines.chunks(self.beam.modes())).enumerate() {
+            *o = with_line(
+                dot(row, values),
+                line.at(support, ((j + 1) as f64 / 20.0 * self.beam.span, self.beam.span)),
+            );
         }
         out
     }
@@ -179,4 +192,42 @@ impl Simulation {
         let s = &self.state;
         (s.ground.left_at(s.time), s.ground.right_at(s.time))
     }
+
+    /// Left and right tower vertical displacements now (m, upward).
+    pub fn tower_vertical_displacements(&self) -> (f64, f64) {
+        let s = &self.state;
+        (s.vertical.left_at(s.time), s.vertical.right_at(s.time))
+    }
+}
+
+/// Which part of the quasi-static line an output adds to its modal sum.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Line {
+    /// Its height (deflections).
+    Height,
+    /// Its rate (velocities).
+    Rate,
+    /// None (accelerations: the line's is zero between the inputs' pieces).
+    Neither,
+}
+
+impl Line {
+    /// This part of the line of `support` at x on a span `span`, None while the towers do not
+    /// move vertically.
+    fn at(self, support: SupportMotion, (x, span): (f64, f64)) -> Option<f64> {
+        if support.is_still() {
+            return None;
+        }
+        let (height, rate) = support.line_at(x, span);
+        match self {
+            Line::Height => Some(height),
+            Line::Rate => Some(rate),
+            Line::Neither => None,
+        }
+    }
+}
+
+/// A modal sum with the line's part added where there is one (unchanged, bit for bit, where not).
+fn with_line(sum: f64, line: Option<f64>) -> f64 {
+    line.map_or(sum, |line| line + sum)
 }

@@ -8,7 +8,7 @@ use super::corrector::{correct_mass, RuleInputs};
 use super::crossing::StateView;
 use super::workspace::StepAhead;
 use super::{Simulation, SolverError};
-use crate::beam::{mode_shapes, NewmarkBeam};
+use crate::beam::{mode_shapes, NewmarkBeam, SupportMotion};
 use crate::control::Plan;
 use crate::dot_product::{dot, dot_pair, project_and_load};
 use crate::newmark::{correct_from_displacement, DenseOutput, Kinematics, Predictor, StepFactors};
@@ -23,13 +23,18 @@ impl Simulation {
         let node = self.state.node;
         let t1 = self.grid().node_time(node + 1);
         let separation = self.state.ground.separation_at(t1);
+        let support = self.support_at(t1);
         match self.ahead.take() {
-            Some(ahead) if ahead.node == node && ahead.separation.to_bits() == separation.to_bits() => {
+            Some(ahead)
+                if ahead.node == node
+                    && ahead.separation.to_bits() == separation.to_bits()
+                    && ahead.support == support =>
+            {
                 Ok(ahead)
             }
             _ => {
-                let convergence = self.solve_step(self.step, t1, separation)?;
-                Ok(StepAhead { node, separation, convergence })
+                let convergence = self.solve_step(self.step, t1, (separation, support))?;
+                Ok(StepAhead { node, separation, support, convergence })
             }
         }
     }
@@ -40,7 +45,9 @@ impl Simulation {
         let (h, t1) = (self.step, self.grid().node_time(step.node + 1));
         let w = &self.work;
         self.check_gaps(&w.next_masses, t1)?;
-        self.check_finite(t1, StateView { q: &w.q, qd: &w.qd, qdd: &w.qdd, masses: &w.next_masses })?;
+        let view =
+            StateView { q: &w.q, qd: &w.qd, qdd: &w.qdd, masses: &w.next_masses, support: w.support_end };
+        self.check_finite(t1, view)?;
         self.commit(t1, h);
         Ok(step.convergence)
     }
@@ -53,9 +60,10 @@ impl Simulation {
         let (h, grid) = (self.step, self.grid());
         let dense = DenseOutput::new(((end - grid.node_time(step.node)) / h).clamp(0.0, 1.0), h);
         let (s, w) = (&self.state, &self.work);
-        let start = StateView { q: &s.q, qd: &s.qd, qdd: &s.qdd, masses: &s.masses };
-        let stop = StateView { q: &w.q, qd: &w.qd, qdd: &w.qdd, masses: &w.next_masses };
-        self.next_point.interpolate(&dense, start, stop);
+        let start = StateView { q: &s.q, qd: &s.qd, qdd: &s.qdd, masses: &s.masses, support: s.support };
+        let stop =
+            StateView { q: &w.q, qd: &w.qd, qdd: &w.qdd, masses: &w.next_masses, support: w.support_end };
+        self.next_point.interpolate(&dense, (start, stop), self.support_at(end));
         let view = self.next_point.view();
         self.check_gaps(view.masses, end)?;
         self.check_finite(end, view)?;
@@ -73,13 +81,24 @@ impl Simulation {
         self.step_past(self.state.time).map(|_| ())
     }
 
-    /// One Newmark step of length h ending at t1 with the tower separation `separation` there:
-    /// predictor, then beam solve, mass correction and equilibrium check until the unbalanced
-    /// forces vanish. The result stays in the workspace.
-    fn solve_step(&mut self, h: f64, t1: f64, separation: f64) -> Result<(usize, f64), SolverError> {
+    /// The towers' vertical motion at t (the right one lagged with wave passage).
+    pub(super) fn support_at(&self, t: f64) -> SupportMotion {
+        let (left, right) = self.state.vertical.motion_at(t);
+        SupportMotion { left, right }
+    }
+
+    /// One Newmark step of length h ending at t1 with the tower separation and the towers'
+    /// vertical motion there (`ground`): predictor, then beam solve, mass correction and
+    /// equilibrium check until the unbalanced forces vanish. The result stays in the workspace.
+    fn solve_step(
+        &mut self,
+        h: f64,
+        t1: f64,
+        ground: (f64, SupportMotion),
+    ) -> Result<(usize, f64), SolverError> {
         let (tolerance, max_iterations) =
             (self.parameters.solver.tolerance, self.parameters.solver.max_iterations);
-        self.predict(h, t1, separation);
+        self.predict(h, t1, ground);
         let mut residual = f64::INFINITY;
         let mut iterations = 0;
         let mut relaxation = 1.0;
@@ -123,10 +142,12 @@ impl Simulation {
             self.beam.tension_increment(right - left, view.q) + self.beam.support_tension(right - left);
         let train = &self.parameters.train;
         let front = train.speed * (t - train.entry_time);
+        let vertical = view.support;
         let finite = bounded(view.q)
             && bounded(view.qd)
             && bounded(view.qdd)
             && (cable + left + right + front).is_finite()
+            && vertical.is_finite()
             && view.masses.iter().all(|s| self.unit.outputs_are_finite(s));
         if finite {
             Ok(())
@@ -135,39 +156,14 @@ impl Simulation {
         }
     }
 
-    /// Predictor of the step of h ending at t1 (tower separation `separation` there): the beam's
-    /// Newmark equations factored with their right side, the masses placed at t1 with their
-    /// predictors, and the predicted loads.
-    fn predict(&mut self, h: f64, t1: f64, separation: f64) {
+    /// Predictor of the step of h ending at t1 (tower separation and vertical motion `ground`
+    /// there): the beam's Newmark equations factored with their right side, the masses placed
+    /// at t1 with their predictors, and the predicted loads.
+    fn predict(&mut self, h: f64, t1: f64, ground: (f64, SupportMotion)) {
         let (beta, gamma) = (self.parameters.solver.newmark_beta, self.parameters.solver.newmark_gamma);
         self.work.factors = StepFactors::new(h, beta, gamma);
         self.plan_preview(self.grid().node_time(self.state.node));
-        {
-            let w = &mut self.work;
-            let s = &self.state;
-            let delta_tension = self.beam.support_tension(separation);
-            if let Some(exact) = &self.exact {
-                for i in 0..s.q.len() {
-                    (w.q_pred[i], w.v_pred[i]) = exact.free_step(i, s.q[i], s.qd[i], s.qdd[i]);
-                }
-                w.newmark.factor_exact(&self.beam, delta_tension, exact);
-                NewmarkBeam::right_side_exact(&self.beam, separation, exact, &w.q_pred, &mut w.base_rhs);
-            } else {
-                for i in 0..s.q.len() {
-                    let predictor = Predictor::new(s.q[i], s.qd[i], s.qdd[i], h, beta, gamma);
-                    (w.q_pred[i], w.v_pred[i]) = (predictor.displacement, predictor.velocity);
-                }
-                w.newmark.factor(&self.beam, delta_tension, h, beta, gamma);
-                NewmarkBeam::right_side(
-                    &self.beam,
-                    separation,
-                    (h, beta, gamma),
-                    &w.q_pred,
-                    &w.v_pred,
-                    &mut w.base_rhs,
-                );
-            }
-        }
+        self.predict_beam(h, ground);
         self.place_masses(t1);
         for k in 0..self.offsets.len() {
             let s = &self.state.masses[k];
@@ -180,6 +176,65 @@ impl Simulation {
         }
         self.predict_loads();
         self.work.next_masses.clone_from(&self.state.masses);
+    }
+
+    /// The beam's predictor and its factored equations for the step of h. Under vertical support
+    /// motion the modal state is the deflection less the line between the ends: the step takes
+    /// the whole deflection's coefficients z = q + P v from the start (continuous, whatever the
+    /// inputs do at a node), and measures its predictor from the line at the end, so that the
+    /// equations of q stay as they are; the exact step, whose own stiffness acts on z, adds the
+    /// line's force c P v' + s_n P v at the end (`line_force`).
+    fn predict_beam(&mut self, h: f64, (separation, support): (f64, SupportMotion)) {
+        let (beta, gamma) = (self.parameters.solver.newmark_beta, self.parameters.solver.newmark_gamma);
+        let w = &mut self.work;
+        let s = &self.state;
+        w.support_end = support;
+        w.support_moves = !(support.is_still() && s.support.is_still());
+        if w.support_moves {
+            self.beam.line_coefficients(&s.support, &mut w.line_start.0, &mut w.line_start.1);
+            self.beam.line_coefficients(&support, &mut w.line_end.0, &mut w.line_end.1);
+        }
+        // The start of the whole deflection, z = q + P v and its rate.
+        let start = |i: usize| match w.support_moves {
+            true => (s.q[i] + w.line_start.0[i], s.qd[i] + w.line_start.1[i]),
+            false => (s.q[i], s.qd[i]),
+        };
+        let delta_tension = self.beam.support_tension(separation);
+        for i in 0..s.q.len() {
+            let (q0, v0) = start(i);
+            (w.q_pred[i], w.v_pred[i]) = match &self.exact {
+                Some(exact) => exact.free_step(i, q0, v0, s.qdd[i]),
+                None => {
+                    let predictor = Predictor::new(q0, v0, s.qdd[i], h, beta, gamma);
+                    (predictor.displacement, predictor.velocity)
+                }
+            };
+            if w.support_moves {
+                w.q_pred[i] -= w.line_end.0[i];
+                w.v_pred[i] -= w.line_end.1[i];
+            }
+        }
+        if let Some(exact) = &self.exact {
+            w.newmark.factor_exact(&self.beam, delta_tension, exact);
+            NewmarkBeam::right_side_exact(&self.beam, separation, exact, &w.q_pred, &mut w.base_rhs);
+            if w.support_moves {
+                for i in 0..s.q.len() {
+                    let stiffness = self.beam.modal_stiffness(i, 0.0);
+                    w.line_force[i] = self.beam.damping * w.line_end.1[i] + stiffness * w.line_end.0[i];
+                    w.base_rhs[i] += w.line_force[i];
+                }
+            }
+        } else {
+            w.newmark.factor(&self.beam, delta_tension, h, beta, gamma);
+            NewmarkBeam::right_side(
+                &self.beam,
+                separation,
+                (h, beta, gamma),
+                &w.q_pred,
+                &w.v_pred,
+                &mut w.base_rhs,
+            );
+        }
     }
 
     /// The predictive layer's plans for the step from the node at t, from a view of the model.
@@ -196,6 +251,8 @@ impl Simulation {
             front: train.speed * (t - train.entry_time),
             speed: train.speed,
             ground: &self.state.ground,
+            vertical: &self.state.vertical,
+            support: self.state.support,
             profile: &self.profile,
             control: &self.parameters.control,
             limits: &self.limits,
@@ -231,6 +288,10 @@ impl Simulation {
         if let Some(exact) = &self.exact {
             for i in 0..w.q.len() {
                 (w.qd[i], w.qdd[i]) = exact.correct(i, w.q[i], (w.q_pred[i], w.v_pred[i]));
+                if w.support_moves {
+                    // The exact step's force includes the line's, which moves z, not q.
+                    w.qdd[i] -= w.line_force[i] / self.beam.mass_per_length;
+                }
                 beam_sum += w.q[i];
             }
         } else {
@@ -322,7 +383,9 @@ impl Simulation {
         }
         std::mem::swap(&mut s.masses, &mut w.next_masses);
         s.node += 1;
+        s.support = w.support_end;
         s.ground.forget_before(t1);
+        s.vertical.forget_before(t1);
         if let Some(layer) = &self.preview {
             s.preview_fallbacks += layer.plans().iter().filter(|p| **p == Plan::Failed).count() as u64;
         }
@@ -359,8 +422,14 @@ impl Simulation {
         }
     }
 
-    /// Guideway height and rate under mass k for given modal displacements and velocities.
-    pub(super) fn guideway_motion(&self, k: usize, q: &[f64], qd: &[f64]) -> GuidewayMotion {
+    /// Guideway height and rate under mass k for given modal displacements and velocities,
+    /// measured from the line of `support`.
+    pub(super) fn guideway_motion(
+        &self,
+        k: usize,
+        (q, qd): (&[f64], &[f64]),
+        support: SupportMotion,
+    ) -> GuidewayMotion {
         let n = self.beam.modes();
         let w = &self.work;
         let v = self.parameters.train.speed;
@@ -371,7 +440,28 @@ impl Simulation {
         } else {
             (0.0, 0.0, 0.0)
         };
-        GuidewayMotion { height: u - rail, rate: u_t + v * u_x - v * rail_slope }
+        self.on_line(
+            k,
+            GuidewayMotion { height: u - rail, rate: u_t + v * u_x - v * rail_slope, reference: (0.0, 0.0) },
+            support,
+        )
+    }
+
+    /// The guideway motion `relative` (to the line between the deck's ends) under mass k, put
+    /// on the line of `support`: on the span the line, off it the ground on its side; the line
+    /// is what the LQR refers to. Unchanged, bit for bit, while the towers do not move vertically.
+    fn on_line(&self, k: usize, relative: GuidewayMotion, support: SupportMotion) -> GuidewayMotion {
+        if support.is_still() {
+            return relative;
+        }
+        let (x, span) = (self.work.positions[k], self.beam.span);
+        let (line, line_rate) = support.line_at(x, span);
+        let path_rate = line_rate + self.parameters.train.speed * support.slope_at(x, span);
+        GuidewayMotion {
+            height: line + relative.height,
+            rate: path_rate + relative.rate,
+            reference: (line, path_rate),
+        }
     }
 
     /// Guideway motion under mass k for the current beam iterate. Under Newmark's rule the beam
@@ -396,7 +486,9 @@ impl Simulation {
         } else {
             (0.0, 0.0, 0.0)
         };
-        GuidewayMotion { height: u - rail, rate: u_t + v * u_x - v * rail_slope }
+        let relative =
+            GuidewayMotion { height: u - rail, rate: u_t + v * u_x - v * rail_slope, reference: (0.0, 0.0) };
+        self.on_line(k, relative, w.support_end)
     }
 
     /// Force G_k + f_k of a mass on the beam, the moving load of eq. (3) (N); the constant weight
@@ -414,7 +506,7 @@ impl Simulation {
             LoadModel::Maglev => {
                 let u = &self.unit;
                 -2.0 * u.coupling * (u.nominal_ratio - s.error) * s.error_rate
-                    - u.lqr_stiffness * s.velocity
+                    - u.lqr_stiffness * (s.velocity - s.reference_rate)
                     - u.lqr_damping * s.acceleration
             }
             LoadModel::MovingForce => 0.0,

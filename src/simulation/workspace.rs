@@ -1,7 +1,7 @@
 //! The preallocated buffers of the stepping loop, and the grid step solved ahead of a
 //! communication point.
 
-use crate::beam::NewmarkBeam;
+use crate::beam::{NewmarkBeam, SupportMotion};
 use crate::newmark::{Predictor, StepFactors};
 use crate::vehicle::MassState;
 
@@ -13,6 +13,8 @@ pub(super) struct StepAhead {
     pub node: u64,
     /// The tower separation at its end node that it was solved for (m).
     pub separation: f64,
+    /// The towers' vertical motion there that it was solved for.
+    pub support: SupportMotion,
     /// Its iterations and residual.
     pub convergence: (usize, f64),
 }
@@ -64,6 +66,16 @@ pub(super) struct Workspace {
     pub qdd: Vec<f64>,
     /// Unbalanced generalised forces of the last pass (N).
     pub unbalanced: Vec<f64>,
+    /// The towers' vertical motion at the end of the step.
+    pub support_end: SupportMotion,
+    /// Whether the towers move vertically over the step (else the line terms are skipped).
+    pub support_moves: bool,
+    /// The line's sine coefficients at the start of the step and their rates (m, m/s).
+    pub line_start: (Vec<f64>, Vec<f64>),
+    /// The same at its end (m, m/s).
+    pub line_end: (Vec<f64>, Vec<f64>),
+    /// The exact step's force of the line at the end, c P v' + s_n P v (N/m).
+    pub line_force: Vec<f64>,
 }
 
 impl Workspace {
@@ -92,6 +104,11 @@ impl Workspace {
             qd: vec![0.0; n],
             qdd: vec![0.0; n],
             unbalanced: vec![0.0; n],
+            support_end: SupportMotion::default(),
+            support_moves: false,
+            line_start: (vec![0.0; n], vec![0.0; n]),
+            line_end: (vec![0.0; n], vec![0.0; n]),
+            line_force: vec![0.0; n],
         }
     }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MaglevBridge" instantiationToken="{4fe1bd13-d8ad-816c-afd6-055475a6400d}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="MaglevBridge" instantiationToken="{6629c54a-74cd-827f-9806-fcb1bc4cd6a2}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal ground motion (Yau&apos;s model; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MaglevBridge" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -234,27 +234,27 @@
     <Float64 name="vehicle[8].current" valueReference="152" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
     <Float64 name="vehicle[8].voltage" valueReference="153" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
     <Int32 name="vehicle[8].rule" valueReference="154" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="bridge.midspanDeflection" valueReference="155" description="Deflection u(L/2) (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.midspanDeflection" valueReference="155" description="Deflection u(L/2), upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="bridge.midspanAcceleration" valueReference="156" description="Acceleration at mid-span" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.deflection[1]" valueReference="157" description="Deflection at x/L = 1/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[2]" valueReference="158" description="Deflection at x/L = 2/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[3]" valueReference="159" description="Deflection at x/L = 3/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[4]" valueReference="160" description="Deflection at x/L = 4/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[5]" valueReference="161" description="Deflection at x/L = 5/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[6]" valueReference="162" description="Deflection at x/L = 6/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[7]" valueReference="163" description="Deflection at x/L = 7/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[8]" valueReference="164" description="Deflection at x/L = 8/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[9]" valueReference="165" description="Deflection at x/L = 9/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[10]" valueReference="166" description="Deflection at x/L = 10/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[11]" valueReference="167" description="Deflection at x/L = 11/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[12]" valueReference="168" description="Deflection at x/L = 12/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[13]" valueReference="169" description="Deflection at x/L = 13/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[14]" valueReference="170" description="Deflection at x/L = 14/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[15]" valueReference="171" description="Deflection at x/L = 15/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[16]" valueReference="172" description="Deflection at x/L = 16/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[17]" valueReference="173" description="Deflection at x/L = 17/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[18]" valueReference="174" description="Deflection at x/L = 18/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[19]" valueReference="175" description="Deflection at x/L = 19/20" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[1]" valueReference="157" description="Deflection at x/L = 1/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[2]" valueReference="158" description="Deflection at x/L = 2/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[3]" valueReference="159" description="Deflection at x/L = 3/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[4]" valueReference="160" description="Deflection at x/L = 4/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[5]" valueReference="161" description="Deflection at x/L = 5/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[6]" valueReference="162" description="Deflection at x/L = 6/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[7]" valueReference="163" description="Deflection at x/L = 7/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[8]" valueReference="164" description="Deflection at x/L = 8/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[9]" valueReference="165" description="Deflection at x/L = 9/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[10]" valueReference="166" description="Deflection at x/L = 10/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[11]" valueReference="167" description="Deflection at x/L = 11/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[12]" valueReference="168" description="Deflection at x/L = 12/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[13]" valueReference="169" description="Deflection at x/L = 13/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[14]" valueReference="170" description="Deflection at x/L = 14/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[15]" valueReference="171" description="Deflection at x/L = 15/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[16]" valueReference="172" description="Deflection at x/L = 16/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[17]" valueReference="173" description="Deflection at x/L = 17/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[18]" valueReference="174" description="Deflection at x/L = 18/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[19]" valueReference="175" description="Deflection at x/L = 19/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="bridge.acceleration[1]" valueReference="176" description="Acceleration at x/L = 1/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="bridge.acceleration[2]" valueReference="177" description="Acceleration at x/L = 2/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="bridge.acceleration[3]" valueReference="178" description="Acceleration at x/L = 3/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
@@ -348,7 +348,9 @@
     <Float64 name="vehicle[8].comfortRms" valueReference="266" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="vehicle[8].maxComfortRms" valueReference="267" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="train.maxComfortRms" valueReference="268" description="Largest ISO 2631-1 W_k running r.m.s. of any mass over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="time" valueReference="269" description="Simulation time (the FMU&apos;s clock)" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="ground.verticalDisplacementLeft" valueReference="269" description="Vertical displacement of the left tower (upward); the deck&apos;s end and the cable&apos;s follow it" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="ground.verticalDisplacementRight" valueReference="270" description="Vertical displacement of the right tower (upward); the deck&apos;s end and the cable&apos;s follow it" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="time" valueReference="271" description="Simulation time (the FMU&apos;s clock)" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="59" dependencies=""/>
