@@ -89,16 +89,24 @@ pub fn null_outputs() -> String {
 
 /// GroundMotion: what it plays back and how it connects to MaglevBridge.
 pub fn ground_motion() -> String {
-    "<h2>What it is</h2><p>Plays back a PEER ground-motion record from <code>resources/</code> \
+    use maglev_models::ground_motion::{EL_CENTRO_180, EL_CENTRO_UP};
+    format!(
+        "<h2>What it is</h2><p>Plays back a PEER ground-motion record from <code>resources/</code> \
      (choose it with <code>record.number</code>; provenance in <code>resources/PROVENANCE.md</code>) as the \
      horizontal displacement of the left tower, and of the right tower delayed by \
      <code>bridge.span / ground.waveSpeed</code>. Accelerations (.AT2, in g) are integrated twice with the \
      trapezoidal rule from rest, without further baseline correction (the PEER records are already \
      corrected); displacements (.DT2, in cm) are converted to m. Between samples the displacement is \
      linear, and its first output derivative is the slope of that segment.</p>\
-     <h2>With MaglevBridge</h2><p>Connect <code>ground.displacementLeft</code> and \
-     <code>ground.displacementRight</code> to the inputs of the same names of MaglevBridge.fmu and set \
-     MaglevBridge's <code>ground.rightFromLag = false</code>, so that it takes the right tower from this \
+     <h2>Vertical motion</h2><p><code>record.verticalNumber</code> chooses a second record (numbered as \
+     <code>record.number</code>; {EL_CENTRO_UP} is El Centro 1940's vertical component, {EL_CENTRO_180} its horizontal 180 from \
+     the same processing), played the same way, scaled by <code>record.verticalScale</code>, as \
+     <code>ground.verticalDisplacementLeft</code> and <code>ground.verticalDisplacementRight</code> (upward \
+     positive, the right one delayed as the horizontal). Its default, 0, plays none: both are 0.</p>\
+     <h2>With MaglevBridge</h2><p>Connect <code>ground.displacementLeft</code>, \
+     <code>ground.displacementRight</code>, <code>ground.verticalDisplacementLeft</code> and \
+     <code>ground.verticalDisplacementRight</code> to the inputs of the same names of MaglevBridge.fmu and \
+     set MaglevBridge's <code>ground.rightFromLag = false</code>, so that it takes the right tower from this \
      FMU.</p>"
-        .to_string()
+    )
 }

@@ -81,7 +81,14 @@ const PRODUCTS: &[Product] = &[
         slots_variable: None,
         interface: maglev_models::ground_motion::interface,
         documentation: documentation::ground_motion,
-        resources: &["data/TAP017-E.AT2", "data/IELC180.AT2", "data/IELC180.DT2", "data/PROVENANCE.md"],
+        resources: &[
+            "data/TAP017-E.AT2",
+            "data/IELC180.AT2",
+            "data/IELC180.DT2",
+            "data/RSN6_IMPVALL.I_I-ELC180.AT2",
+            "data/RSN6_IMPVALL.I_I-ELC-UP.AT2",
+            "data/PROVENANCE.md",
+        ],
         bench_only: false,
         committed_description: Some("modelDescription/GroundMotion/modelDescription.xml"),
         fmi3: Some(Fmi3Product {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GroundMotion" guid="{b1bcdb6e-044c-81c1-a139-8930a2cc516a}" description="Plays back a PEER ground-motion record from resources/ as the horizontal displacement of two towers, the right one delayed by span / wave speed" version="0.1.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GroundMotion" guid="{c2442cca-f53b-85b8-b4a4-c5afe077b646}" description="Plays back a PEER ground-motion record from resources/ as the horizontal displacement of two towers, the right one delayed by span / wave speed, and optionally a second one as their vertical displacement" version="0.1.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GroundMotion" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -26,8 +26,8 @@
   <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.005"/>
   <ModelVariables>
     <!-- Index 1 -->
-    <ScalarVariable name="record.number" valueReference="0" description="Record in resources/: 1 = TAP017-E.AT2, 2 = IELC180.AT2, 3 = IELC180.DT2" causality="parameter" variability="fixed">
-      <Integer min="1" max="3" start="1"/>
+    <ScalarVariable name="record.number" valueReference="0" description="Record in resources/: 1 = TAP017-E.AT2, 2 = IELC180.AT2, 3 = IELC180.DT2, 4 = RSN6_IMPVALL.I_I-ELC180.AT2, 5 = RSN6_IMPVALL.I_I-ELC-UP.AT2" causality="parameter" variability="fixed">
+      <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <!-- Index 2 -->
     <ScalarVariable name="record.scale" valueReference="1" description="Scale factor on the record" causality="parameter" variability="fixed">
@@ -65,12 +65,30 @@
     <ScalarVariable name="ground.separation" valueReference="9" description="Tower separation right - left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- Index 11 -->
+    <ScalarVariable name="record.verticalNumber" valueReference="10" description="Record in resources/ played as the vertical displacement (numbers as record.number; 5 is a vertical component); 0: none, the vertical outputs are 0" causality="parameter" variability="fixed">
+      <Integer min="0" max="5" start="0"/>
+    </ScalarVariable>
+    <!-- Index 12 -->
+    <ScalarVariable name="record.verticalScale" valueReference="11" description="Scale factor on the vertical record" causality="parameter" variability="fixed">
+      <Real unit="1" min="-100.0" max="100.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 13 -->
+    <ScalarVariable name="ground.verticalDisplacementLeft" valueReference="12" description="Vertical displacement of the left tower (upward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 14 -->
+    <ScalarVariable name="ground.verticalDisplacementRight" valueReference="13" description="Vertical displacement of the right tower (upward positive, delayed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
       <Unknown index="10" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>
@@ -78,6 +96,8 @@
       <Unknown index="8"/>
       <Unknown index="9"/>
       <Unknown index="10"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

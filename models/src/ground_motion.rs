@@ -1,10 +1,13 @@
 //! GroundMotion: plays back a ground-motion record from the FMU's resources as the horizontal
-//! displacement of the two towers, the right one delayed by span / wave speed (section 6.4).
+//! displacement of the two towers, the right one delayed by span / wave speed (section 6.4), and,
+//! when `record.verticalNumber` names one, a second record as their vertical displacement with
+//! the same delay.
 //!
-//! Its outputs feed MaglevBridge's inputs in a system model (MaglevBridge with
+//! Its outputs feed MaglevBridge's inputs of the same names in a system model (MaglevBridge with
 //! `ground.rightFromLag = false`). Displacement at time t: scale x record(t - timeShift), linear
 //! between samples, the first value before the record and the last after it; the first output
-//! derivatives are the slopes of those segments (maxOutputDerivativeOrder = 1).
+//! derivatives are the slopes of those segments (maxOutputDerivativeOrder = 1). Without a
+//! vertical record (the default) the vertical outputs and their derivatives are 0.
 
 use crate::records::{read_peer, DisplacementRecord};
 use fmu_model::{
@@ -17,8 +20,22 @@ use std::cell::OnceCell;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
 
-/// The records the FMU ships in resources/, by `record.number`.
-pub const RECORDS: [&str; 3] = ["TAP017-E.AT2", "IELC180.AT2", "IELC180.DT2"];
+/// The records the FMU ships in resources/, by `record.number` and `record.verticalNumber`.
+pub const RECORDS: [&str; 5] = [
+    "TAP017-E.AT2",
+    "IELC180.AT2",
+    "IELC180.DT2",
+    "RSN6_IMPVALL.I_I-ELC180.AT2",
+    "RSN6_IMPVALL.I_I-ELC-UP.AT2",
+];
+
+/// The record number of the vertical component shipped: El Centro 1940, UP (NGA-West2).
+pub const EL_CENTRO_UP: i32 = 5;
+/// The record number of the horizontal component of the same station, event and processing.
+pub const EL_CENTRO_180: i32 = 4;
+
+/// Version of the state bytes: 2 since the settings hold the vertical record.
+const STATE_VERSION: u32 = 2;
 
 /// Largest |record.scale| accepted.
 pub const MAX_SCALE: f64 = 100.0;
@@ -31,25 +48,73 @@ struct Settings {
     time_shift: f64,
     span: f64,
     wave_speed: f64,
+    /// The record played as the vertical displacement; 0: none.
+    vertical_record: i32,
+    vertical_scale: f64,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { record: 1, scale: 1.0, time_shift: 0.0, span: 80.0, wave_speed: 1000.0 }
+        Settings {
+            record: 1,
+            scale: 1.0,
+            time_shift: 0.0,
+            span: 80.0,
+            wave_speed: 1000.0,
+            vertical_record: 0,
+            vertical_scale: 1.0,
+        }
     }
 }
 
 type RealSetting = (fn(&Settings) -> f64, fn(&mut Settings, f64));
 
+/// The direction of a tower motion: each has its own record and scale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Component {
+    Horizontal,
+    Vertical,
+}
+
+impl Component {
+    /// Index of its record in `GroundMotion::records`.
+    fn index(self) -> usize {
+        self as usize
+    }
+
+    /// Its record number (0, for the vertical one only: no record).
+    fn number(self, s: &Settings) -> i32 {
+        match self {
+            Component::Horizontal => s.record,
+            Component::Vertical => s.vertical_record,
+        }
+    }
+
+    fn number_mut(self, s: &mut Settings) -> &mut i32 {
+        match self {
+            Component::Horizontal => &mut s.record,
+            Component::Vertical => &mut s.vertical_record,
+        }
+    }
+
+    fn scale(self, s: &Settings) -> f64 {
+        match self {
+            Component::Horizontal => s.scale,
+            Component::Vertical => s.vertical_scale,
+        }
+    }
+}
+
 /// What a value reference reads or writes.
 #[derive(Clone, Copy, Debug)]
 enum Access {
-    Record,
+    /// The record number of a component.
+    Record(Component),
     Setting(RealSetting),
     Duration,
     PeakDisplacement,
-    /// Tower displacement: left, right or their separation.
-    Tower(fn((f64, f64)) -> f64),
+    /// Tower displacement of a component: left, right or their separation.
+    Tower(Component, fn((f64, f64)) -> f64),
 }
 
 /// The variable table, built once per process.
@@ -67,7 +132,7 @@ fn build_table() -> Table<Access> {
             .min(1)
             .max(RECORDS.len() as i32)
             .describe(format!("Record in resources/: {}", records.join(", "))),
-        Access::Record,
+        Access::Record(Component::Horizontal),
     );
     let mut setting = |name: &str, unit, (min, max): (f64, f64), description: &str, field: RealSetting| {
         let v = Variable::parameter(0, name, (field.0)(&defaults))
@@ -125,13 +190,47 @@ fn build_table() -> Table<Access> {
     };
     t.push(
         output("ground.displacementLeft", "Horizontal displacement of the left tower"),
-        Access::Tower(|(l, _)| l),
+        Access::Tower(Component::Horizontal, |(l, _)| l),
     );
     t.push(
         output("ground.displacementRight", "Horizontal displacement of the right tower (delayed)"),
-        Access::Tower(|(_, r)| r),
+        Access::Tower(Component::Horizontal, |(_, r)| r),
     );
-    t.push(output("ground.separation", "Tower separation right - left"), Access::Tower(|(l, r)| r - l));
+    t.push(
+        output("ground.separation", "Tower separation right - left"),
+        Access::Tower(Component::Horizontal, |(l, r)| r - l),
+    );
+    // The vertical motion comes after every older variable, so that their value references stay.
+    t.push(
+        Variable::parameter(0, "record.verticalNumber", defaults.vertical_record)
+            .min(0)
+            .max(RECORDS.len() as i32)
+            .describe(format!(
+                "Record in resources/ played as the vertical displacement (numbers as record.number; \
+                 {EL_CENTRO_UP} is a vertical component); 0: none, the vertical outputs are 0"
+            )),
+        Access::Record(Component::Vertical),
+    );
+    let scale = Variable::parameter(0, "record.verticalScale", defaults.vertical_scale)
+        .unit(si::ONE)
+        .min(-MAX_SCALE)
+        .max(MAX_SCALE)
+        .describe("Scale factor on the vertical record");
+    t.push(scale, Access::Setting((|s| s.vertical_scale, |s, v| s.vertical_scale = v)));
+    t.push(
+        output(
+            "ground.verticalDisplacementLeft",
+            "Vertical displacement of the left tower (upward positive)",
+        ),
+        Access::Tower(Component::Vertical, |(l, _)| l),
+    );
+    t.push(
+        output(
+            "ground.verticalDisplacementRight",
+            "Vertical displacement of the right tower (upward positive, delayed)",
+        ),
+        Access::Tower(Component::Vertical, |(_, r)| r),
+    );
     t
 }
 
@@ -140,17 +239,18 @@ fn build_table() -> Table<Access> {
 pub struct GroundMotion {
     resources: Option<PathBuf>,
     settings: Settings,
-    /// The record of `settings.record`, read once per choice of record (also in
-    /// initialization mode, where the calculated parameters need it).
-    record: OnceCell<Arc<DisplacementRecord>>,
+    /// The records of `settings.record` and `settings.vertical_record` (by
+    /// `Component::index`), each read once per choice of record (also in initialization mode,
+    /// where the calculated parameters need the first).
+    records: [OnceCell<Arc<DisplacementRecord>>; 2],
     /// Set by fmi2ExitInitializationMode: the parameters are fixed from then on.
     initialized: bool,
     time: f64,
 }
 
 impl GroundMotion {
-    fn load(&self) -> Result<Arc<DisplacementRecord>, ModelError> {
-        let name = RECORDS[(self.settings.record - 1) as usize];
+    fn load(&self, number: i32) -> Result<Arc<DisplacementRecord>, ModelError> {
+        let name = RECORDS[(number - 1) as usize];
         let folder =
             self.resources.as_ref().ok_or_else(|| ModelError::new("no resources folder was given"))?;
         let path = folder.join(name);
@@ -160,21 +260,45 @@ impl GroundMotion {
         Ok(Arc::new(record))
     }
 
-    fn record(&self) -> Result<Arc<DisplacementRecord>, ModelError> {
-        if let Some(record) = self.record.get() {
-            return Ok(record.clone());
+    /// The record of a component, or None where its number is 0 (no vertical record).
+    fn component_record(&self, component: Component) -> Result<Option<Arc<DisplacementRecord>>, ModelError> {
+        let number = component.number(&self.settings);
+        if number == 0 {
+            return Ok(None);
         }
-        let record = self.load()?;
-        Ok(self.record.get_or_init(|| record).clone())
+        let cell = &self.records[component.index()];
+        if let Some(record) = cell.get() {
+            return Ok(Some(record.clone()));
+        }
+        let record = self.load(number)?;
+        Ok(Some(cell.get_or_init(|| record).clone()))
     }
 
-    /// Left and right tower displacement (or their rates) at the current time.
-    fn towers(&self, rate: bool) -> Result<(f64, f64), ModelError> {
-        let record = self.record()?;
+    /// The horizontal record (its number is at least 1).
+    fn record(&self) -> Result<Arc<DisplacementRecord>, ModelError> {
+        self.component_record(Component::Horizontal)?
+            .ok_or_else(|| ModelError::new("record.number 0 names no record"))
+    }
+
+    /// Left and right tower displacement (or their rates) of a component at the current time:
+    /// (0, 0) without a record.
+    fn towers(&self, component: Component, rate: bool) -> Result<(f64, f64), ModelError> {
+        let Some(record) = self.component_record(component)? else {
+            return Ok((0.0, 0.0));
+        };
         let s = &self.settings;
+        let scale = component.scale(s);
         let at =
-            |t: f64| s.scale * if rate { record.rate(t - s.time_shift) } else { record.at(t - s.time_shift) };
+            |t: f64| scale * if rate { record.rate(t - s.time_shift) } else { record.at(t - s.time_shift) };
         Ok((at(self.time), at(self.time - s.span / s.wave_speed)))
+    }
+
+    /// Reads both records now, so that a missing or malformed file fails initialization (or the
+    /// restore of a state) rather than a later step.
+    fn load_records(&self) -> Result<(), ModelError> {
+        self.record()?;
+        self.component_record(Component::Vertical)?;
+        Ok(())
     }
 
     fn settings_to_change(&mut self) -> Result<&mut Settings, ModelError> {
@@ -189,7 +313,7 @@ impl GroundMotion {
 fn check_settings(settings: &Settings) -> Result<(), ModelError> {
     for (variable, access) in table().iter() {
         let value = match access {
-            Access::Record => f64::from(settings.record),
+            Access::Record(component) => f64::from(component.number(settings)),
             Access::Setting((get, _)) => get(settings),
             _ => continue,
         };
@@ -203,7 +327,8 @@ impl Model for GroundMotion {
         let mut info = ModelInfo::new("GroundMotion", "GroundMotion");
         info.description = Some(
             "Plays back a PEER ground-motion record from resources/ as the horizontal displacement of two \
-             towers, the right one delayed by span / wave speed"
+             towers, the right one delayed by span / wave speed, and optionally a second one as their \
+             vertical displacement"
                 .into(),
         );
         info.version = Some(env!("CARGO_PKG_VERSION").into());
@@ -230,7 +355,7 @@ impl Model for GroundMotion {
         Ok(GroundMotion {
             resources: resource_dir.map(Path::to_path_buf),
             settings: Settings::default(),
-            record: OnceCell::new(),
+            records: Default::default(),
             initialized: false,
             time: 0.0,
         })
@@ -244,8 +369,8 @@ impl Model for GroundMotion {
                 Ok(self.record()?.values.iter().fold(0.0f64, |m, v| m.max(v.abs()))
                     * self.settings.scale.abs())
             }
-            Access::Tower(pick) => Ok(pick(self.towers(false)?)),
-            Access::Record => Err(ModelError::new(format!("value reference {vr} is not a Real"))),
+            Access::Tower(component, pick) => Ok(pick(self.towers(*component, false)?)),
+            Access::Record(_) => Err(ModelError::new(format!("value reference {vr} is not a Real"))),
         }
     }
 
@@ -260,19 +385,19 @@ impl Model for GroundMotion {
 
     fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
         match table().entry(vr)?.1 {
-            Access::Record => Ok(self.settings.record),
+            Access::Record(component) => Ok(component.number(&self.settings)),
             _ => Err(ModelError::unknown_vr(vr)),
         }
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
-        let Access::Record = table().entry(vr)?.1 else {
+        let Access::Record(component) = table().entry(vr)?.1 else {
             return Err(ModelError::new(format!("value reference {vr} cannot be set")));
         };
-        let settings = self.settings_to_change()?;
-        if settings.record != value {
-            settings.record = value;
-            self.record = OnceCell::new();
+        let number = component.number_mut(self.settings_to_change()?);
+        if *number != value {
+            *number = value;
+            self.records[component.index()] = OnceCell::new();
         }
         Ok(())
     }
@@ -284,7 +409,7 @@ impl Model for GroundMotion {
             )));
         }
         match table().entry(vr)?.1 {
-            Access::Tower(pick) => Ok(pick(self.towers(true)?)),
+            Access::Tower(component, pick) => Ok(pick(self.towers(*component, true)?)),
             _ => Err(ModelError::new(format!("value reference {vr} has no derivative"))),
         }
     }
@@ -295,7 +420,7 @@ impl Model for GroundMotion {
     }
 
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
-        self.record()?;
+        self.load_records()?;
         self.initialized = true;
         Ok(())
     }
@@ -306,23 +431,30 @@ impl Model for GroundMotion {
     }
 
     fn state_bytes(&self) -> Result<Vec<u8>, ModelError> {
-        encode_state(1, &(&self.settings, self.time, self.initialized))
+        encode_state(STATE_VERSION, &(&self.settings, self.time, self.initialized))
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
-        let (settings, time, initialized): (Settings, f64, bool) = decode_state(1, bytes)?;
+        let (settings, time, initialized): (Settings, f64, bool) = decode_state(STATE_VERSION, bytes)?;
         // A state is checked like values set one by one: its checksum guards against damage, not
         // against a state written by hand.
         check_settings(&settings)?;
         if !time.is_finite() {
             return Err(ModelError::new(format!("time {time} in the state is not finite")));
         }
-        let record =
-            if settings.record == self.settings.record { self.record.clone() } else { OnceCell::new() };
+        let kept = |component: Component| {
+            let same = component.number(&settings) == component.number(&self.settings);
+            if same {
+                self.records[component.index()].clone()
+            } else {
+                OnceCell::new()
+            }
+        };
+        let records = [kept(Component::Horizontal), kept(Component::Vertical)];
         let restored =
-            GroundMotion { resources: self.resources.clone(), settings, record, initialized, time };
+            GroundMotion { resources: self.resources.clone(), settings, records, initialized, time };
         if initialized {
-            restored.record()?;
+            restored.load_records()?;
         }
         *self = restored;
         Ok(())
@@ -349,7 +481,10 @@ mod tests {
         let good = model.state_bytes().unwrap();
         let spoilt = [
             Settings { record: 0, ..Settings::default() },
-            Settings { record: 4, ..Settings::default() },
+            Settings { record: RECORDS.len() as i32 + 1, ..Settings::default() },
+            Settings { vertical_record: -1, ..Settings::default() },
+            Settings { vertical_record: RECORDS.len() as i32 + 1, ..Settings::default() },
+            Settings { vertical_scale: 2.0 * MAX_SCALE, ..Settings::default() },
             Settings { scale: f64::NAN, ..Settings::default() },
             Settings { span: -80.0, ..Settings::default() },
             Settings { wave_speed: 0.0, ..Settings::default() },
@@ -357,7 +492,7 @@ mod tests {
         for settings in spoilt {
             for loaded in [false, true] {
                 // Before this check record.number = 0 indexed RECORDS[-1] and panicked.
-                let bytes = encode_state(1, &(&settings, 0.0, loaded)).unwrap();
+                let bytes = encode_state(STATE_VERSION, &(&settings, 0.0, loaded)).unwrap();
                 let error = model.restore_state(&bytes).unwrap_err();
                 assert!(
                     error.to_string().contains("its allowed range")
@@ -366,7 +501,7 @@ mod tests {
                 );
             }
         }
-        let bytes = encode_state(1, &(&Settings::default(), f64::INFINITY, true)).unwrap();
+        let bytes = encode_state(STATE_VERSION, &(&Settings::default(), f64::INFINITY, true)).unwrap();
         assert!(model.restore_state(&bytes).is_err());
         // The refusals left the model as it was.
         assert_eq!(model.state_bytes().unwrap(), good);
