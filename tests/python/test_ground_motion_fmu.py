@@ -1,16 +1,24 @@
-"""GroundMotion.fmu: the record it plays back, and GroundMotion -> MaglevBridge equal to the direct run."""
+"""GroundMotion.fmu: the records it plays back (horizontal and vertical, FMI 2.0 and 3.0), and
+GroundMotion -> MaglevBridge equal to the direct run."""
 
 import os
 import shutil
 
 import numpy as np
-from fmpy import extract, read_model_description
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 from maglev_tools.records import displacement, fmpy_input, read_at2  # noqa: F401
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 STEP = 0.005
+BUILDS = {"fmi2": os.path.join(ROOT, "target", "fmu", "GroundMotion.fmu"),
+          "fmi3": os.path.join(ROOT, "target", "fmu", "fmi3", "GroundMotion.fmu")}
+VERTICAL = ["ground.verticalDisplacementLeft", "ground.verticalDisplacementRight"]
+# record.number of El Centro 1940's vertical component and of its 180 one (data/PROVENANCE.md).
+EL_CENTRO_UP, EL_CENTRO_180 = 5, 4
 
 
 def _instance(path, name, start_values=None, start=0.0):
@@ -108,3 +116,102 @@ def test_ground_motion_driving_maglev_bridge_equals_the_direct_run():
             s.freeInstance()
         for folder in (gdir, bdir, ddir):
             shutil.rmtree(folder, ignore_errors=True)
+
+
+class _Player:
+    """A GroundMotion instance of either FMI version, stepped by hand: values and slopes by name."""
+
+    def __init__(self, build, start_values):
+        path = BUILDS[build]
+        assert os.path.exists(path), f"{path} is missing: run `cargo run --release -p fmu_build`"
+        md = read_model_description(path)
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.unzipped = extract(path)
+        self.fmi3 = build == "fmi3"
+        common = dict(unzipDirectory=self.unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName=build)
+        if self.fmi3:
+            self.slave = FMU3Slave(guid=md.instantiationToken, **common)
+        else:
+            self.slave = FMU2Slave(guid=md.guid, **common)
+        self.slave.instantiate()
+        for name, value in start_values.items():
+            if isinstance(value, int):
+                (self.slave.setInt32 if self.fmi3 else self.slave.setInteger)([self.vr[name]], [value])
+            else:
+                (self.slave.setFloat64 if self.fmi3 else self.slave.setReal)([self.vr[name]], [value])
+        if self.fmi3:
+            self.slave.enterInitializationMode(startTime=0.0)
+        else:
+            self.slave.setupExperiment(startTime=0.0)
+            self.slave.enterInitializationMode()
+        self.slave.exitInitializationMode()
+
+    def values(self, names):
+        get = self.slave.getFloat64 if self.fmi3 else self.slave.getReal
+        return get([self.vr[n] for n in names])
+
+    def slopes(self, names):
+        get = self.slave.getOutputDerivatives if self.fmi3 else self.slave.getRealOutputDerivatives
+        return get([self.vr[n] for n in names], [1] * len(names))
+
+    def close(self):
+        self.slave.terminate()
+        self.slave.freeInstance()
+        shutil.rmtree(self.unzipped, ignore_errors=True)
+
+
+@pytest.mark.parametrize("build", BUILDS)
+def test_without_a_vertical_record_the_vertical_outputs_are_zero(build):
+    result = simulate_fmu(BUILDS[build], start_time=40.0, stop_time=45.0, step_size=STEP,
+                          output=["ground.displacementLeft"] + VERTICAL)
+    assert np.ptp(result["ground.displacementLeft"]) > 0.01  # the horizontal record plays
+    for name in VERTICAL:
+        assert np.all(result[name] == 0.0), name
+
+
+@pytest.mark.parametrize("build", BUILDS)
+def test_the_vertical_record_plays_scaled_shifted_and_lagged(build):
+    """Against the Python reader's own integration of the UP file (an independent implementation)."""
+    scale, shift, span, wave_speed = -2.0, 0.5, 160.0, 500.0
+    lag = span / wave_speed
+    player = _Player(build, {"record.verticalNumber": EL_CENTRO_UP, "record.verticalScale": scale,
+                             "record.timeShift": shift, "bridge.span": span, "ground.waveSpeed": wave_speed})
+    up = displacement(read_at2(os.path.join(ROOT, "data", "RSN6_IMPVALL.I_I-ELC-UP.AT2")))
+    try:
+        t, rows = 0.0, []
+        for _ in range(int(round(20.0 / STEP))):
+            player.slave.doStep(t, STEP)
+            t += STEP
+            rows.append([t] + list(player.values(VERTICAL)) + list(player.slopes(VERTICAL)))
+        rows = np.array(rows)
+        times = rows[:, 0]
+        left = scale * np.interp(times - shift, up.time, up.values)
+        right = scale * np.interp(times - shift - lag, up.time, up.values)
+        peak = np.max(np.abs(left))
+        assert peak > 0.05  # 2 x 2.67 cm
+        assert np.max(np.abs(rows[:, 1] - left)) < 1e-12 * peak
+        assert np.max(np.abs(rows[:, 2] - right)) < 1e-12 * peak
+        # The slope of the segment that holds t: at the midpoints between samples (t - shift =
+        # k dt + dt / 2), where no rounding of t can pick the neighbouring segment.
+        position = (times - shift) / up.dt
+        inside = (position > 0) & (position < len(up.values) - 1)
+        middle = inside & (np.abs(position - np.floor(position) - 0.5) < 1e-6)
+        i = np.floor(position[middle]).astype(int)
+        slope = scale * (up.values[i + 1] - up.values[i]) / up.dt
+        assert middle.sum() > 1000
+        assert np.all(rows[position < 0, 3] == 0.0)  # the ground at rest before the record
+        assert np.max(np.abs(rows[middle, 3] - slope)) < 1e-9 * np.max(np.abs(slope))
+    finally:
+        player.close()
+
+
+def test_the_vertical_record_gives_the_same_bits_in_both_builds():
+    start = {"record.number": EL_CENTRO_180, "record.verticalNumber": EL_CENTRO_UP,
+             "record.verticalScale": 1.5, "ground.waveSpeed": 250.0}
+    names = ["ground.displacementLeft", "ground.displacementRight"] + VERTICAL
+    runs = [simulate_fmu(BUILDS[b], start_values=start, stop_time=12.0, step_size=STEP, output=names)
+            for b in BUILDS]
+    assert np.ptp(runs[0]["ground.verticalDisplacementRight"]) > 0.02
+    for name in names:
+        assert np.array_equal(runs[0][name].view(np.uint64), runs[1][name].view(np.uint64)), name
