@@ -105,13 +105,16 @@ impl Scenario {
         Scenario { identifier: "MaglevBridge", interface, step: 0.005, steps: 600, parameters, ramps }
     }
 
-    /// 20 s of the TAP017 record from resources/, scaled, the right tower lagging.
+    /// 20 s of the TAP017 record from resources/, scaled, and El Centro's vertical component, the
+    /// right tower lagging in both.
     fn ground_motion() -> Scenario {
         let interface = maglev_models::ground_motion::interface(0).expect("the table is valid");
         let vr = |name: &str| vr(&interface, name);
         let parameters = vec![
             format!("integer {} 1", vr("record.number")),
             format!("real {} 1.7", vr("record.scale")),
+            format!("integer {} {}", vr("record.verticalNumber"), maglev_models::ground_motion::EL_CENTRO_UP),
+            format!("real {} -1.3", vr("record.verticalScale")),
             format!("real {} 0.35", vr("record.timeShift")),
             format!("real {} 310", vr("ground.waveSpeed")),
         ];
