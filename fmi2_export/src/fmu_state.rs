@@ -5,7 +5,7 @@
 //! successful time (f64) and the terminated flag (u8).
 
 use fmi_export_common::state_copy::{StateCopy, StateHost};
-use fmu_model::state_frame::{Clock, FrameId, FrameReader, FrameWriter};
+use fmu_model::state_frame::{check_progress, Clock, FrameId, FrameReader, FrameWriter, Stage};
 use fmu_model::{Interface, Model};
 
 use crate::ffi::fmi2Status;
@@ -35,6 +35,18 @@ impl<M: Model> StateHost for Instance<M> {
     }
     fn parse<'a>(&self, bytes: &'a [u8]) -> Result<(LayerState, &'a [u8]), Failure> {
         parse(&self.iface, &self.guid, bytes)
+    }
+    fn check_restored(layer: &LayerState, model: &M) -> Result<(), Failure> {
+        check_progress(stage(layer.phase), layer.phase.name(), layer.time, model.progress())
+    }
+}
+
+/// What the state machine's state says of the model's progress.
+fn stage(phase: Phase) -> Stage {
+    match phase {
+        Phase::Instantiated | Phase::InitializationMode => Stage::Initializing,
+        Phase::StepComplete | Phase::StepFailed => Stage::Stepping,
+        Phase::Terminated | Phase::Error | Phase::Fatal => Stage::Either,
     }
 }
 

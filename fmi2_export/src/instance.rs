@@ -13,7 +13,7 @@ use fmu_model::{
 };
 
 use fmi_export_common::live::{LiveTag, Tagged};
-use fmi_export_common::text::c_text;
+use fmi_export_common::text::{c_message, c_text};
 
 use crate::ffi::*;
 
@@ -162,7 +162,7 @@ impl Logger {
             return;
         };
         let category = c_text(category.name());
-        let message = c_text(message);
+        let message = c_message(message);
         // SAFETY: the importer supplied this logger in fmi2Instantiate; every string is a
         // valid NUL-terminated C string that outlives the call, and the format is "%s".
         unsafe {

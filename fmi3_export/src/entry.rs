@@ -8,7 +8,7 @@
 //! magic header), wrong call sequences and panics are reported as errors, never UB or unwinding.
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::ptr;
 
 use fmu_model::call::contain_panic;
@@ -83,10 +83,11 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
 fn refuse_instantiation(
     callback: Option<fmi3LogMessageCallback>,
     environment: fmi3InstanceEnvironment,
+    logging_on: bool,
     function: &str,
     message: &str,
 ) -> fmi3Instance {
-    Logger::new(callback, environment, false).log(
+    Logger::new(callback, environment, logging_on).log(
         LogCategory::Error,
         fmi3Error,
         &format!("{function}: {message}"),
@@ -100,7 +101,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
     _token: fmi3String,
     _resource_path: fmi3String,
     _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
+    logging_on: fmi3Boolean,
     environment: fmi3InstanceEnvironment,
     log_message: Option<fmi3LogMessageCallback>,
 ) -> fmi3Instance {
@@ -108,6 +109,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
         refuse_instantiation(
             log_message,
             environment,
+            logging_on,
             "fmi3InstantiateModelExchange",
             "Model Exchange is not supported: this FMU implements Co-Simulation only",
         )
@@ -120,7 +122,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
     _token: fmi3String,
     _resource_path: fmi3String,
     _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
+    logging_on: fmi3Boolean,
     environment: fmi3InstanceEnvironment,
     log_message: Option<fmi3LogMessageCallback>,
     _clock_update: Option<fmi3ClockUpdateCallback>,
@@ -131,6 +133,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
         refuse_instantiation(
             log_message,
             environment,
+            logging_on,
             "fmi3InstantiateScheduledExecution",
             "Scheduled Execution is not supported: this FMU implements Co-Simulation only",
         )
@@ -162,8 +165,12 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
         };
         // SAFETY: FMI contract for every pointer argument.
         let name = unsafe { c_str(instance_name.cast()) }.unwrap_or("");
-        if name.is_empty() {
-            return fail("instanceName must be a non-empty UTF-8 string".into());
+        // FMI 3.0 section 2.3.1: "must have at least one character that is not a white space".
+        if name.trim().is_empty() {
+            return fail(format!(
+                "instanceName \"{}\" must be a UTF-8 string with a character that is not white space",
+                name.escape_default()
+            ));
         }
         if event_mode_used {
             return fail("eventModeUsed = true, but this FMU has no event mode (hasEventMode=false)".into());
@@ -201,6 +208,16 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
             Some(path) if !path.is_empty() => Some(PathBuf::from(path)),
             _ => None,
         };
+        // FMI 3.0 section 2.3.1: an FMU that cannot work without its resources returns NULL.
+        if M::needs_resources() && !resource_dir.as_deref().is_some_and(Path::is_dir) {
+            return fail(match &resource_dir {
+                None => format!(
+                    "resourcePath is NULL or empty, but {} needs the files of its resources folder",
+                    M::info().model_identifier
+                ),
+                Some(dir) => format!("resourcePath {} is not a folder", dir.display()),
+            });
+        }
         let model = match contain_panic(|| Ok(M::instantiate(resource_dir.as_deref())?)) {
             Ok(m) => m,
             Err(failure) => return fail(failure.message),

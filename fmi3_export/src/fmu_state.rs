@@ -5,7 +5,7 @@
 //! (u8), the clock and the terminate request (u8).
 
 use fmi_export_common::state_copy::{StateCopy, StateHost};
-use fmu_model::state_frame::{Clock, FrameId, FrameReader, FrameWriter};
+use fmu_model::state_frame::{check_progress, Clock, FrameId, FrameReader, FrameWriter, Stage};
 use fmu_model::{Interface, Model};
 
 use crate::instance::{error, Failure, Instance, LayerState, Phase};
@@ -32,6 +32,18 @@ impl<M: Model> StateHost for Instance<M> {
     }
     fn parse<'a>(&self, bytes: &'a [u8]) -> Result<(LayerState, &'a [u8]), Failure> {
         parse(&self.iface, &self.token, bytes)
+    }
+    fn check_restored(layer: &LayerState, model: &M) -> Result<(), Failure> {
+        check_progress(stage(layer.phase), layer.phase.name(), layer.time, model.progress())
+    }
+}
+
+/// What the state machine's state says of the model's progress.
+fn stage(phase: Phase) -> Stage {
+    match phase {
+        Phase::Instantiated | Phase::InitializationMode => Stage::Initializing,
+        Phase::StepMode => Stage::Stepping,
+        Phase::Terminated | Phase::Fatal => Stage::Either,
     }
 }
 

@@ -10,7 +10,7 @@ use fmu_model::call::{
 use fmu_model::{Experiment, Interface, LogCategory, Model, StepError, VarType, Variable};
 
 use fmi_export_common::live::{LiveTag, Tagged};
-use fmi_export_common::text::c_text;
+use fmi_export_common::text::{c_message, c_text};
 
 use crate::ffi::*;
 
@@ -155,13 +155,16 @@ pub(crate) struct Logger {
 }
 
 impl Logger {
-    /// With `logging_on` every category is on; otherwise only errors and fatal errors.
+    /// With `logging_on` every category is on, otherwise every one is off: FMI 3.0 section
+    /// 2.3.1, "If loggingOn = fmi3False, then any logging is disabled and the logMessage
+    /// callback function must not be called by the FMU" (fmi3SetDebugLogging can turn
+    /// categories on later).
     pub(crate) fn new(
         callback: Option<fmi3LogMessageCallback>,
         environment: fmi3InstanceEnvironment,
         logging_on: bool,
     ) -> Self {
-        Self { callback, environment, switches: LogSwitches::new(logging_on) }
+        Self { callback, environment, switches: LogSwitches::uniform(logging_on) }
     }
 
     pub(crate) fn enabled(&self, category: LogCategory) -> bool {
@@ -174,7 +177,7 @@ impl Logger {
             return;
         };
         let category = c_text(category.name());
-        let message = c_text(message);
+        let message = c_message(message);
         // SAFETY: the importer supplied this callback in fmi3InstantiateCoSimulation; both
         // strings are valid NUL-terminated C strings that outlive the call.
         unsafe { callback(self.environment, status, category.as_ptr().cast(), message.as_ptr().cast()) };
@@ -396,8 +399,12 @@ impl<M: Model> Instance<M> {
         Ok(fmi3OK)
     }
 
-    /// fmi3DoStep: the same checks and clock as the FMI 2.0 layer; a discarded step leaves the
-    /// instance in Step Mode at the last successful time, from where the importer may go on.
+    /// fmi3DoStep: the same checks and clock as the FMI 2.0 layer. A step the model discards
+    /// partway is undone: FMI 3.0 section 4.2.1, fmi3Discard means "the FMU is in the same state
+    /// as before the call", so model and layer go back to the step's start (copied before it)
+    /// and lastSuccessfulTime is that start; the importer may retry with a smaller step.
+    /// (earlyReturn "must not be used to signal that the requested step was not completed due
+    /// to an error", so a failed step never returns early.)
     pub(crate) fn do_step(&mut self, t: f64, h: f64, outcome: &mut StepOutcome) -> CallResult {
         outcome.last_successful_time = self.layer.time;
         if self.logger.enabled(LogCategory::Calls) {
@@ -413,8 +420,10 @@ impl<M: Model> Instance<M> {
                 self.layer.time
             )));
         }
+        let layer_before = self.layer;
         let (experiment, now) = (self.layer.experiment, self.layer.time);
         let end = checked_step_end(&self.iface, &experiment, &mut self.layer.first_step, now, t, h)?;
+        let model_before = self.model.clone();
         match self.model.do_step(t, h) {
             Ok(info) => {
                 for e in &info.events {
@@ -435,12 +444,15 @@ impl<M: Model> Instance<M> {
             }
             Err(StepError::Discard { message, last_successful_time }) => {
                 let reached = discarded_at(last_successful_time, t, end);
-                self.layer.time = reached;
-                outcome.last_successful_time = reached;
+                self.model = model_before;
+                self.layer = layer_before;
                 self.log(
                     LogCategory::Discard,
                     fmi3Discard,
-                    &format!("fmi3DoStep: step from {t} by {h} discarded at t = {reached}: {message}"),
+                    &format!(
+                        "fmi3DoStep: step from {t} by {h} discarded (the model failed at t = {reached}: \
+                         {message}); the FMU is back at t = {now}, where a smaller step may succeed"
+                    ),
                 );
                 Ok(fmi3Discard)
             }

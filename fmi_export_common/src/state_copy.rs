@@ -83,6 +83,9 @@ pub trait StateHost {
     fn serialize(&self, copy: &StateCopy<Self::Model, Self::Layer>) -> Result<Vec<u8>, Failure>;
     /// The layer state and the model's bytes in serialized `bytes`, if this build wrote them.
     fn parse<'a>(&self, bytes: &'a [u8]) -> Result<(Self::Layer, &'a [u8]), Failure>;
+    /// Refuses a restored `model` that does not belong beside `layer` (state machine and clock,
+    /// see [`fmu_model::state_frame::check_progress`]): each part may be consistent on its own.
+    fn check_restored(layer: &Self::Layer, model: &Self::Model) -> Result<(), Failure>;
 }
 
 type CopyOf<H> = StateCopy<<H as StateHost>::Model, <H as StateHost>::Layer>;
@@ -205,6 +208,7 @@ pub unsafe fn deserialize_state<H: StateHost>(
     let (layer, payload) = host.parse(bytes)?;
     let mut model = host.parts().1.clone();
     model.restore_state(payload)?;
+    H::check_restored(&layer, &model)?;
     let copy = StateCopy::new(H::COPY_MAGIC, model, layer).with_bytes(bytes.to_vec());
     // SAFETY: FMI contract.
     unsafe { store_state(slot, copy, tag::<H>(), H::STATE_NAME) }

@@ -33,3 +33,11 @@ pub unsafe fn c_str_list<'a>(
 pub fn c_text(s: &str) -> CString {
     CString::new(s.replace('\0', "\\0")).unwrap_or_default()
 }
+
+/// A C string for a log message of FMI 2.0 or FMI 3.0, whose importers read `#...#` as a
+/// reference to a variable: every literal `#` is written `##` (FMI 2.0 section 2.1.5, FMI 3.0
+/// section 2.3.1). The layers write no variable references, so every `#` is literal (an
+/// instance name, a path, a model's text).
+pub fn c_message(s: &str) -> CString {
+    c_text(&s.replace('#', "##"))
+}

@@ -160,6 +160,18 @@ impl Log {
     }
 }
 
+/// fmi3SetDebugLogging turning on the categories of fmi3Error and fmi3Fatal only: what an
+/// importer does that instantiated with loggingOn = false (which silences every category, FMI 3.0
+/// section 2.3.1) but wants to hear why a call fails.
+///
+/// # Safety
+/// `c` must be a live instance of the FMU whose functions are `f`.
+pub unsafe fn log_errors_only(f: &Functions, c: fmi3Instance) -> fmi3Status {
+    let categories = [c"logStatusError".as_ptr(), c"logStatusFatal".as_ptr()];
+    // SAFETY: two NUL-terminated category names.
+    unsafe { (f.fmi3SetDebugLogging)(c, true, categories.len(), categories.as_ptr().cast()) }
+}
+
 /// One FMI 3.0 Co-Simulation instance with its own log, freed on drop.
 pub struct Instance<'lib> {
     /// The instance handle, for calls the wrapper does not cover.
@@ -175,7 +187,9 @@ unsafe impl Send for Instance<'_> {}
 
 impl<'lib> Instance<'lib> {
     /// fmi3InstantiateCoSimulation (no event mode, no early return, no intermediate
-    /// variables): the instance, or NULL with what was logged.
+    /// variables): the instance, or NULL with what was logged. With `logging` = false the
+    /// instance is then switched to log errors only ([`log_errors_only`]); a refused
+    /// instantiation logs nothing then.
     pub fn try_new(
         fmu: &'lib Functions,
         name: &str,
@@ -206,10 +220,14 @@ impl<'lib> Instance<'lib> {
             )
         };
         if c.is_null() {
-            Err(log.records())
-        } else {
-            Ok(Instance { c, fmu, log })
+            return Err(log.records());
         }
+        // SAFETY: `c` is the live instance just created by `fmu`.
+        if !logging && unsafe { log_errors_only(fmu, c) } != fmi3OK {
+            unsafe { (fmu.fmi3FreeInstance)(c) };
+            return Err(log.records());
+        }
+        Ok(Instance { c, fmu, log })
     }
 
     /// Every record logged so far.

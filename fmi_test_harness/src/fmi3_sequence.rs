@@ -8,12 +8,13 @@
 //! machine forbids, a bad pointer, an unknown value reference or a value outside [min, max]
 //! returns fmi3Error with a logged message and the instance is then in Terminated (where
 //! fmi3DoStep is refused until fmi3Reset or fmi3SetFMUState); fmi3DoStep's lastSuccessfulTime
-//! is in [t, t + h] and equals the `time` variable afterwards; a restored FMU state gives every
+//! is in [t, t + h] and equals the `time` variable afterwards; a discarded step leaves every
+//! Float64 (`time` too) as it was before the call; a restored FMU state gives every
 //! Float64 bit for bit; after fmi3OK steps every Float64 output is finite.
 //!
 //! Bounds on work: step sizes are at most 2 s and `solver.timeStep` is never set.
 
-use crate::fmi3::{Functions, Log};
+use crate::fmi3::{log_errors_only, Functions, Log};
 use fmi3_export::ffi::*;
 use fmi3_export::fmu_model::{Causality, Interface, VarType, Variability};
 use std::ffi::{c_void, CString};
@@ -210,6 +211,8 @@ pub unsafe fn run(f: &Functions, model: &Model, data: &[u8]) -> usize {
     let mut bytes = Bytes { data };
     let (c, log) = instantiate(f, model, &model.token);
     assert!(!c.is_null(), "instantiation with valid arguments failed: {:?}", log.records());
+    // Instantiated with loggingOn = false, which silences every category: hear the errors.
+    assert_eq!(unsafe { log_errors_only(f, c) }, fmi3OK);
     let mut t = Tracked { f, c, log, phase: Phase::Instantiated, time: 0.0, saved: None };
     let outputs: Vec<u32> = model
         .vars
@@ -268,12 +271,18 @@ pub unsafe fn run(f: &Functions, model: &Model, data: &[u8]) -> usize {
                 let offset = *bytes.pick(&[0.0, 0.0, 0.0, 1e-3]);
                 let start = t.time + offset;
                 let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+                let valid = phase == Phase::Step && offset == 0.0 && h > 0.0 && h.is_finite();
+                let before = if valid { t.float64_bits(&all_reals) } else { Vec::new() };
                 let st = unsafe {
                     (f.fmi3DoStep)(t.c, start, h, true, &mut event, &mut terminate, &mut early, &mut last)
                 };
-                let valid = phase == Phase::Step && offset == 0.0 && h > 0.0 && h.is_finite();
                 if valid {
                     t.expect("fmi3DoStep", st, &[fmi3OK, fmi3Discard, fmi3Error]);
+                    if st == fmi3Discard {
+                        // FMI 3.0 section 4.2.1: "the FMU is in the same state as before the call".
+                        assert_eq!(last, start, "lastSuccessfulTime of a discarded step");
+                        assert_eq!(t.float64_bits(&all_reals), before, "a discarded step changed a value");
+                    }
                     if st == fmi3OK || st == fmi3Discard {
                         assert!(!event && !early);
                         assert!(

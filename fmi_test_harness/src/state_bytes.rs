@@ -11,3 +11,12 @@ pub fn fix_checksum(bytes: &mut [u8]) {
     let sum = fnv1a64(&bytes[..n]);
     bytes[n..].copy_from_slice(&sum.to_le_bytes());
 }
+
+/// Where the layer's own fields start in serialized state bytes: after the magic (8 bytes), the
+/// format version (2) and the model identifier and build identity (u32 length + text each).
+/// The first field is the state machine's state (one byte), the next the FMU's time (f64).
+pub fn layer_fields_at(bytes: &[u8]) -> usize {
+    let u32_at = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+    let build_id = 10 + 4 + u32_at(10);
+    build_id + 4 + u32_at(build_id)
+}

@@ -7,6 +7,7 @@
 //! `fmi_test_harness::fmi3::sequence`, shared with the fuzz target `fmi3_sequence`).
 
 mod reliability_common;
+mod reliability_fmi3_standard;
 
 use fmi3_export::ffi::*;
 use fmi_test_harness::fmi3::{sequence, FmuLibrary, Functions, Instance, FUNCTION_NAMES};
@@ -109,8 +110,9 @@ fn the_library_exports_exactly_the_75_fmi3_functions() {
 #[test]
 fn the_instantiation_token_and_arguments_are_checked() {
     let f: &Functions = bridge();
+    // loggingOn = true: with false the FMU must not log the refusal at all.
     let refused =
-        |name: &str, token: &str| Instance::try_new(f, name, token, None, false).err().expect("refused");
+        |name: &str, token: &str| Instance::try_new(f, name, token, None, true).err().expect("refused");
     let log = refused("wrong token", "{00000000-0000-0000-0000-000000000000}");
     assert!(log.iter().any(|r| r.message.contains("does not match this binary's token")), "{log:?}");
     // The FMI 2.0 GUID is not the FMI 3.0 token.
@@ -127,7 +129,7 @@ fn the_instantiation_token_and_arguments_are_checked() {
             c"x".as_ptr().cast(),
             ptr::null(),
             false,
-            false,
+            true,
             log.environment(),
             fmi_test_harness::fmi3::Log::callback(),
         )
@@ -142,7 +144,7 @@ fn the_instantiation_token_and_arguments_are_checked() {
             token_c.as_ptr().cast(),
             ptr::null(),
             false,
-            false,
+            true,
             true,
             false,
             ptr::null(),
@@ -401,6 +403,245 @@ fn a_discarded_step_reports_the_last_successful_time_and_the_run_goes_on() {
     let (st, _, last) = i.step(0.01, 0.01);
     assert_eq!(st, fmi3OK);
     assert_eq!(last, 0.02);
+}
+
+/// Every Float64 of the bridge (outputs, `time`, parameters), as bits.
+fn all_float64_bits(i: &Instance) -> Vec<u64> {
+    let reals: Vec<u32> = bridge_interface()
+        .variables()
+        .iter()
+        .filter(|v| v.var_type == fmu_model::VarType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    i.float64s(&reals).iter().map(|x| x.to_bits()).collect()
+}
+
+/// The run: the train on the bridge from t = 0, ten steps of 0.05 s summed as an
+/// importer sums them, then a tower displacement of 0.2 m; returns the communication point.
+fn before_the_tower_jump(i: &Instance) -> f64 {
+    let mut t = 0.0;
+    for _ in 0..10 {
+        i.ok(i.step(t, 0.05).0);
+        t += 0.05;
+    }
+    i.ok(i.set_float64(vr("ground.displacementLeft"), 0.2));
+    t
+}
+
+#[test]
+fn a_discarded_step_leaves_the_fmu_at_its_start_and_a_smaller_retry_succeeds() {
+    let i = stepping("discard partway");
+    let t = before_the_tower_jump(&i);
+    assert_eq!(t, 0.49999999999999994);
+    let before = all_float64_bits(&i);
+    // The magnets touch the guideway within the long step: the model fails partway.
+    let (st, terminate, last) = i.step(t, 0.5);
+    assert_eq!(st, fmi3Discard, "{}", i.last_error());
+    assert!(!terminate);
+    // FMI 3.0 section 4.2.1: "the FMU is in the same state as before the call".
+    assert_eq!(last, t, "lastSuccessfulTime is the step's start");
+    assert_eq!(i.get_float64(vr("time")).unwrap(), t);
+    assert_eq!(all_float64_bits(&i), before, "a discarded step changed a value");
+    // The importer's retry, and the same steps in an instance that never tried the long one:
+    // bit for bit.
+    let fresh = stepping("never discarded");
+    assert_eq!(before_the_tower_jump(&fresh), t);
+    for k in 0..3 {
+        let tk = t + 0.05 * k as f64;
+        let (st, _, last) = i.step(tk, 0.05);
+        assert_eq!(st, fmi3OK, "retry {k}: {}", i.last_error());
+        assert_eq!(last, tk + 0.05);
+        fresh.ok(fresh.step(tk, 0.05).0);
+        assert_eq!(all_float64_bits(&i), all_float64_bits(&fresh), "retry {k} differs from a clean run");
+    }
+}
+
+/// fmi3InstantiateCoSimulation of the bridge with `logging_on` and this log, nothing else set.
+fn instantiate_raw(
+    f: &Functions,
+    name: &std::ffi::CStr,
+    resources: Option<&std::ffi::CStr>,
+    logging_on: bool,
+    log: &fmi_test_harness::fmi3::Log,
+    token: &str,
+) -> fmi3Instance {
+    let token = std::ffi::CString::new(token).unwrap();
+    // SAFETY: valid strings (or NULL) alive across the call; the log outlives the instance.
+    unsafe {
+        (f.fmi3InstantiateCoSimulation)(
+            name.as_ptr().cast(),
+            token.as_ptr().cast(),
+            resources.map_or(ptr::null(), |r| r.as_ptr().cast()),
+            false,
+            logging_on,
+            false,
+            false,
+            ptr::null(),
+            0,
+            log.environment(),
+            fmi_test_harness::fmi3::Log::callback(),
+            None,
+        )
+    }
+}
+
+#[test]
+fn with_logging_off_the_log_message_callback_is_never_called() {
+    let f: &Functions = bridge();
+    let log = fmi_test_harness::fmi3::Log::default();
+    // A refused instantiation (another token) logs nothing either.
+    let refused = instantiate_raw(f, c"quiet", None, false, &log, "{not the token}");
+    assert!(refused.is_null());
+    let c = instantiate_raw(f, c"quiet", None, false, &log, &token());
+    assert!(!c.is_null());
+    let (mut x, unknown) = (0.0, 999_999u32);
+    // SAFETY: `c` is live; one value reference, one value.
+    unsafe {
+        assert_eq!((f.fmi3EnterInitializationMode)(c, false, 0.0, 0.0, false, 0.0), fmi3OK);
+        assert_eq!((f.fmi3GetFloat64)(c, &unknown, 1, &mut x, 1), fmi3Error);
+        assert_eq!((f.fmi3DoStep)(c, 0.0, 0.1, true, &mut false, &mut false, &mut false, &mut x), fmi3Error);
+    }
+    assert!(log.records().is_empty(), "logged with loggingOn = false: {:?}", log.records());
+    // Categories switched on by fmi3SetDebugLogging are heard.
+    // SAFETY: as above.
+    unsafe {
+        assert_eq!(fmi_test_harness::fmi3::log_errors_only(f, c), fmi3OK);
+        assert_eq!((f.fmi3GetFloat64)(c, &unknown, 1, &mut x, 1), fmi3Error);
+        (f.fmi3FreeInstance)(c);
+    }
+    let records = log.records();
+    assert_eq!(records.len(), 1, "{records:?}");
+    assert_eq!((records[0].status, records[0].category.as_str()), (fmi3Error.0, "logStatusError"));
+    assert!(records[0].message.contains("999999"), "{records:?}");
+}
+
+#[test]
+fn ground_motion_without_its_resources_is_not_instantiated() {
+    let f: &Functions = ground();
+    let token = fmi3_export::instantiation_token(&ground_interface());
+    let missing =
+        std::ffi::CString::new(format!("{}/", unpacked3("GroundMotion").join("no-such").display())).unwrap();
+    for (what, resources) in [("NULL", None), ("empty", Some(c"")), ("missing", Some(missing.as_c_str()))] {
+        let log = fmi_test_harness::fmi3::Log::default();
+        let c = instantiate_raw(f, c"ground", resources, true, &log, &token);
+        assert!(c.is_null(), "{what}: instantiated");
+        assert!(
+            log.records().iter().any(|r| r.status == fmi3Error.0 && r.message.contains("resourcePath")),
+            "{what}: {:?}",
+            log.records()
+        );
+    }
+    // With its resources it runs.
+    let resources = unpacked3("GroundMotion").join("resources");
+    let i =
+        Instance::try_new(f, "ground", &token, Some(&resources), false).unwrap_or_else(|l| panic!("{l:?}"));
+    i.ok(i.enter_initialization(0.0, None));
+    i.ok(i.exit_initialization());
+    i.ok(i.step(0.0, 0.005).0);
+}
+
+/// Whether every `#` of `message` is doubled (the layer writes no variable references).
+fn hashes_escaped(message: &str) -> bool {
+    message.split(|c| c != '#').all(|run| run.len() % 2 == 0)
+}
+
+#[test]
+fn a_literal_hash_in_a_log_message_is_written_twice() {
+    let i = Instance::try_new(bridge(), "rail#1#car", &token(), Some(&resources()), true)
+        .unwrap_or_else(|l| panic!("{l:?}"));
+    i.ok(i.enter_initialization(0.0, None));
+    assert_eq!(i.get_float64(999_999), Err(fmi3Error));
+    let log = i.log();
+    assert!(log.iter().any(|r| r.message.contains("\"rail##1##car\"")), "{log:?}");
+    assert!(log.iter().all(|r| hashes_escaped(&r.message)), "{log:?}");
+    // A resource path with # in GroundMotion's refusal.
+    let odd = std::ffi::CString::new("/no/such/x#1#/resources/").unwrap();
+    let log = fmi_test_harness::fmi3::Log::default();
+    let c = instantiate_raw(
+        ground(),
+        c"ground",
+        Some(&odd),
+        true,
+        &log,
+        &fmi3_export::instantiation_token(&ground_interface()),
+    );
+    assert!(c.is_null());
+    let records = log.records();
+    assert!(records.iter().any(|r| r.message.contains("x##1##")), "{records:?}");
+    assert!(records.iter().all(|r| hashes_escaped(&r.message)), "{records:?}");
+}
+
+#[test]
+fn an_instance_name_of_white_space_only_is_refused() {
+    for name in ["", " ", "   ", "\t\n", "\u{a0}"] {
+        let log = Instance::try_new(bridge(), name, &token(), Some(&resources()), true).err().expect(name);
+        assert!(
+            log.iter().any(|r| r.status == fmi3Error.0 && r.message.contains("instanceName")),
+            "{name:?}: {log:?}"
+        );
+    }
+    // A name with white space around other characters is a name.
+    assert!(Instance::try_new(bridge(), " car 1 ", &token(), Some(&resources()), false).is_ok());
+}
+
+#[test]
+fn a_forged_fmu_state_whose_time_is_not_the_model_s_is_refused() {
+    let i = stepping("forged");
+    let mut t = 0.0;
+    for _ in 0..10 {
+        i.ok(i.step(t, 0.1).0);
+        t += 0.1;
+    }
+    let s = i.get_state();
+    let bytes = i.serialize(s);
+    i.free_state(s);
+    let at = fmi_test_harness::layer_fields_at(&bytes);
+    assert_eq!(bytes[at], 4, "Step Mode");
+    assert_eq!(f64::from_le_bytes(bytes[at + 1..at + 9].try_into().unwrap()), t);
+    let forge = |edit: &dyn Fn(&mut Vec<u8>)| {
+        let mut forged = bytes.clone();
+        edit(&mut forged);
+        fmi_test_harness::fix_checksum(&mut forged);
+        forged
+    };
+    let target = new_instance("target");
+    for (what, forged, needle) in [
+        (
+            "layer time 0",
+            forge(&|b| b[at + 1..at + 9].copy_from_slice(&0.0f64.to_le_bytes())),
+            "not the model's time",
+        ),
+        (
+            "layer time + 1 ms",
+            forge(&|b| b[at + 1..at + 9].copy_from_slice(&(t + 1e-3).to_le_bytes())),
+            "not the model's time",
+        ),
+        ("Instantiated", forge(&|b| b[at] = 1), "ended initialization"),
+        ("Initialization Mode", forge(&|b| b[at] = 2), "ended initialization"),
+    ] {
+        let (st, copy) = target.deserialize(&forged);
+        assert_eq!(st, fmi3Error, "{what} accepted");
+        assert!(copy.is_null());
+        assert!(target.last_error().contains(needle), "{what}: {}", target.last_error());
+    }
+    // Terminated with the same time is a state the layer reaches itself (fmi3Terminate).
+    let (st, copy) = target.deserialize(&forge(&|b| b[at] = 8));
+    target.ok(st);
+    target.free_state(copy);
+    // A state before initialization ended does not accept a model that has stepped, and the
+    // other way round: the bytes of an instance in Initialization Mode, forged to Step Mode.
+    let young = new_instance("young");
+    young.ok(young.enter_initialization(0.0, None));
+    let s = young.get_state();
+    let mut early = young.serialize(s);
+    young.free_state(s);
+    let at = fmi_test_harness::layer_fields_at(&early);
+    early[at] = 4;
+    fmi_test_harness::fix_checksum(&mut early);
+    let (st, copy) = target.deserialize(&early);
+    assert_eq!(st, fmi3Error);
+    assert!(copy.is_null());
+    assert!(target.last_error().contains("never initialized"), "{}", target.last_error());
 }
 
 fn splitmix(state: &mut u64) -> u64 {

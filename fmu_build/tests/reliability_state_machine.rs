@@ -827,6 +827,21 @@ fn unknown_and_mistyped_value_references_are_errors() {
 }
 
 #[test]
+fn a_literal_hash_in_a_log_message_is_written_twice() {
+    // FMI 2.0 section 2.1.5: "#" is an escape character in the logger's message, since
+    // #<Type><ValueReference># names a variable; this layer writes no such references.
+    let guid = table().guid.clone();
+    let odd = CString::new("http://example.org/x#1#/resources").unwrap();
+    let r = Inst::try_new(Some("rail#1#car"), fmi2CoSimulation, Some(&guid), Some(&odd), true);
+    assert!(r.inst.is_some());
+    let warning = r.log.iter().find(|l| l.status == fmi2Warning.0).expect("a warning");
+    assert!(warning.message.contains("http://example.org/x##1##/resources"), "{warning:?}");
+    // The instance name is the logger's own argument, not message text: passed unchanged.
+    assert!(r.log.iter().all(|l| l.instance == "rail#1#car"), "{:?}", r.log);
+    assert!(r.log.iter().all(|l| l.message.split(|c| c != '#').all(|run| run.len() % 2 == 0)), "{:?}", r.log);
+}
+
+#[test]
 fn instantiate_refuses_a_wrong_guid_type_or_arguments() {
     let guid = table().guid.clone();
     let uri = resource_uri();

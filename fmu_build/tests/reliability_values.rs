@@ -326,6 +326,21 @@ fn corrupted_truncated_and_foreign_states_are_refused() {
     other_version[l.payload + 4] = 77;
     fix_checksum(&mut other_version);
     refuse(&other_version, "version", "another model state version");
+    // Layer fields consistent on their own that do not belong beside the model's bytes: the
+    // clock (and last successful time) moved to 0, the state moved before initialization.
+    let fields = l.guid + 4 + l.guid_len;
+    let last_successful = fields + 1 + 8 + 8 + 3 * 9 + 4;
+    let mut other_time = bytes.clone();
+    for at in [fields + 1, last_successful] {
+        other_time[at..at + 8].copy_from_slice(&0.0f64.to_le_bytes());
+    }
+    fix_checksum(&mut other_time);
+    refuse(&other_time, "not the model's time", "the layer's time forged to 0");
+    let mut instantiated = bytes.clone();
+    assert_eq!(instantiated[fields], 4, "stepComplete");
+    instantiated[fields] = 1;
+    fix_checksum(&mut instantiated);
+    refuse(&instantiated, "ended initialization", "the layer's state forged to instantiated");
     // Not a state at all.
     refuse(b"", "truncated", "empty");
     refuse(&[0u8; 64], "bad magic", "zeros");

@@ -99,6 +99,11 @@ impl LogSwitches {
         Self { on }
     }
 
+    /// Every category on, or every one off.
+    pub fn uniform(on: bool) -> Self {
+        Self { on: [on; LogCategory::ALL.len()] }
+    }
+
     /// Whether `category` is on.
     pub fn is_on(&self, category: LogCategory) -> bool {
         self.on[category.index()]

@@ -153,6 +153,18 @@ pub struct StepInfo {
     pub events: Vec<String>,
 }
 
+/// How far a model has come on its own clock: what the layers compare a restored FMU state's
+/// layer fields with (the bytes of both parts must describe one instance).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Progress {
+    /// The model keeps no clock of its own: nothing to compare.
+    Untracked,
+    /// Initialization has not ended: no step has been or can be made.
+    Initializing,
+    /// Initialized, at this time of its own clock.
+    Running(f64),
+}
+
 /// Experiment settings from `fmi2SetupExperiment`, passed to `Model::enter_initialization`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Experiment {
@@ -176,6 +188,18 @@ pub trait Model: Clone + Send + 'static {
 
     /// Creates an instance with every variable at its start value (also used by `fmi2Reset`).
     fn instantiate(resource_dir: Option<&Path>) -> Result<Self, ModelError>;
+
+    /// Whether the model cannot work without its `resources` folder: a layer whose standard
+    /// says so (FMI 3.0) then refuses an instantiation without one.
+    fn needs_resources() -> bool {
+        false
+    }
+
+    /// Where the model's own clock stands (see [`Progress`]); compared with the layer's after a
+    /// state is restored from bytes.
+    fn progress(&self) -> Progress {
+        Progress::Untracked
+    }
 
     /// Reads a Real variable.
     fn get_real(&self, vr: u32) -> Result<f64, ModelError>;

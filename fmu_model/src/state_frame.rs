@@ -6,7 +6,7 @@
 //! bytes are refused. The layer fields and what makes them consistent are each layer's.
 
 use crate::call::{error, Failure};
-use crate::Experiment;
+use crate::{Experiment, Progress};
 
 fn fnv1a64(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -63,6 +63,52 @@ impl Clock {
             return Some("times that no sequence of calls gives");
         }
         None
+    }
+}
+
+/// What a layer's state machine says the model has come to: a restored state's layer fields
+/// and model bytes must tell the same story.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// Before initialization ended (Instantiated, Initialization Mode).
+    Initializing,
+    /// Stepping: the model's clock is the layer's.
+    Stepping,
+    /// A state reached through an error or fmi*Terminate, from either of the others.
+    Either,
+}
+
+/// How far the model's own time may lie from the layer's: round-off of importers that compute
+/// their communication points differently from the FMU's sums (a few ulps per step), which the
+/// layer's checks accept at a step's start.
+const CLOCK_AGREEMENT: f64 = 1e-9;
+
+/// Checks that a restored model agrees with the layer fields beside it: a model that has not
+/// ended initialization belongs to a layer state before Step Mode, an initialized one to a
+/// later state, and its own clock reads the layer's time (a model checks its own fields, such
+/// as its internal grid index against its time, when it restores its bytes).
+pub fn check_progress(
+    stage: Stage,
+    stage_name: &str,
+    layer_time: f64,
+    progress: Progress,
+) -> Result<(), Failure> {
+    let corrupt = |what: String| Err(error(format!("serialized FMU state is corrupt ({what})")));
+    match (stage, progress) {
+        (_, Progress::Untracked) | (Stage::Initializing | Stage::Either, Progress::Initializing) => Ok(()),
+        (Stage::Stepping, Progress::Initializing) => {
+            corrupt(format!("the layer is in {stage_name}, but the model was never initialized"))
+        }
+        (Stage::Initializing, Progress::Running(_)) => {
+            corrupt(format!("the layer is in {stage_name}, but the model has ended initialization"))
+        }
+        (Stage::Stepping | Stage::Either, Progress::Running(model_time)) => {
+            if (model_time - layer_time).abs() <= CLOCK_AGREEMENT * layer_time.abs().max(1.0) {
+                Ok(())
+            } else {
+                corrupt(format!("the layer's time {layer_time} is not the model's time {model_time}"))
+            }
+        }
     }
 }
 
@@ -270,6 +316,25 @@ mod tests {
         build_id_name: "GUID",
         build_id: "{g}",
     };
+
+    #[test]
+    fn a_model_that_does_not_belong_beside_the_layer_fields_is_refused() {
+        use Progress::{Initializing, Running, Untracked};
+        let ok = |stage, progress| check_progress(stage, "S", 1.0, progress).is_ok();
+        assert!(ok(Stage::Initializing, Initializing) && ok(Stage::Either, Initializing));
+        assert!(ok(Stage::Stepping, Running(1.0)) && ok(Stage::Either, Running(1.0 + 1e-10)));
+        assert!([Stage::Initializing, Stage::Stepping, Stage::Either].into_iter().all(|s| ok(s, Untracked)));
+        for (stage, progress, needle) in [
+            (Stage::Stepping, Initializing, "never initialized"),
+            (Stage::Initializing, Running(1.0), "ended initialization"),
+            (Stage::Stepping, Running(0.0), "not the model's time"),
+            (Stage::Either, Running(1.0 + 1e-6), "not the model's time"),
+            (Stage::Stepping, Running(f64::NAN), "not the model's time"),
+        ] {
+            let refusal = check_progress(stage, "S", 1.0, progress).unwrap_err();
+            assert!(refusal.message.contains(needle), "{}", refusal.message);
+        }
+    }
 
     #[test]
     fn fields_and_payload_round_trip_and_other_writers_are_refused() {

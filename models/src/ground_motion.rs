@@ -9,7 +9,7 @@
 use crate::records::{read_peer, DisplacementRecord};
 use fmu_model::{
     decode_state, encode_state, si, Capabilities, DefaultExperiment, Experiment, Initial, Model, ModelError,
-    ModelInfo, StepError, StepInfo, Table, VarType, Variable,
+    ModelInfo, Progress, StepError, StepInfo, Table, VarType, Variable,
 };
 use maglev_bridge::parameter_ranges as ranges;
 use serde::{Deserialize, Serialize};
@@ -234,6 +234,18 @@ impl Model for GroundMotion {
             initialized: false,
             time: 0.0,
         })
+    }
+
+    fn needs_resources() -> bool {
+        true
+    }
+
+    fn progress(&self) -> Progress {
+        if self.initialized {
+            Progress::Running(self.time)
+        } else {
+            Progress::Initializing
+        }
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, ModelError> {

@@ -17,7 +17,7 @@
 
 use fmu_model::{
     decode_state, encode_state, si, Capabilities, DefaultExperiment, Experiment, Initial, Model, ModelError,
-    ModelInfo, StepError, StepInfo, Table, UnitDefinition, VarType, Variable,
+    ModelInfo, Progress, StepError, StepInfo, Table, UnitDefinition, VarType, Variable,
 };
 use maglev_bridge::parameter_ranges::{self as ranges, ParameterRange};
 use maglev_bridge::parameters::{LoadModel, Parameters, MAX_MASSES};
@@ -971,6 +971,10 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
             derived: OnceCell::new(),
             builds: Cell::new(0),
         })
+    }
+
+    fn progress(&self) -> Progress {
+        self.simulation.as_ref().map_or(Progress::Initializing, |s| Progress::Running(s.time()))
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
