@@ -401,8 +401,8 @@ impl<M: Model> Instance<M> {
 
     /// fmi3DoStep: the same checks and clock as the FMI 2.0 layer. A step the model discards
     /// partway is undone: FMI 3.0 section 4.2.1, fmi3Discard means "the FMU is in the same state
-    /// as before the call", so model and layer go back to the step's start (copied before it)
-    /// and lastSuccessfulTime is that start; the importer may retry with a smaller step.
+    /// as before the call", so model (`Model::checkpoint`) and layer go back to the step's
+    /// start and lastSuccessfulTime is that start; the importer may retry with a smaller step.
     /// (earlyReturn "must not be used to signal that the requested step was not completed due
     /// to an error", so a failed step never returns early.)
     pub(crate) fn do_step(&mut self, t: f64, h: f64, outcome: &mut StepOutcome) -> CallResult {
@@ -423,7 +423,7 @@ impl<M: Model> Instance<M> {
         let layer_before = self.layer;
         let (experiment, now) = (self.layer.experiment, self.layer.time);
         let end = checked_step_end(&self.iface, &experiment, &mut self.layer.first_step, now, t, h)?;
-        let model_before = self.model.clone();
+        let checkpoint = self.model.checkpoint();
         match self.model.do_step(t, h) {
             Ok(info) => {
                 for e in &info.events {
@@ -444,7 +444,7 @@ impl<M: Model> Instance<M> {
             }
             Err(StepError::Discard { message, last_successful_time }) => {
                 let reached = discarded_at(last_successful_time, t, end);
-                self.model = model_before;
+                self.model.roll_back(checkpoint)?;
                 self.layer = layer_before;
                 self.log(
                     LogCategory::Discard,

@@ -22,7 +22,7 @@ pub mod xml;
 
 pub use info::{Capabilities, DefaultExperiment, ModelInfo};
 pub use interface::{check_structured_name, Interface, TableError};
-pub use model::{Experiment, LogCategory, Model, ModelError, Progress, StepError, StepInfo};
+pub use model::{Checkpoint, Experiment, LogCategory, Model, ModelError, Progress, StepError, StepInfo};
 pub use state::{decode_state, encode_state};
 pub use table::Table;
 pub use units::{si, UnitDefinition};

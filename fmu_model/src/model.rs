@@ -1,5 +1,6 @@
 //! The model trait a model crate implements, and its error and result types.
 
+use std::any::Any;
 use std::fmt;
 use std::path::Path;
 
@@ -153,6 +154,9 @@ pub struct StepInfo {
     pub events: Vec<String>,
 }
 
+/// What a model keeps to undo a step: whatever [`Model::checkpoint`] chose to copy.
+pub type Checkpoint = Box<dyn Any + Send>;
+
 /// How far a model has come on its own clock: what the layers compare a restored FMU state's
 /// layer fields with (the bytes of both parts must describe one instance).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -253,6 +257,20 @@ pub trait Model: Clone + Send + 'static {
     /// communication point, which may differ from the end of the previous step by the layer's
     /// tolerance (a model with its own clock moves it there).
     fn do_step(&mut self, current_time: f64, step: f64) -> Result<StepInfo, StepError>;
+
+    /// A copy of what [`Model::do_step`] changes, taken before a step that a layer may have to
+    /// undo (FMI 3.0: a discarded step leaves the FMU "in the same state as before the call").
+    /// The default copies the whole model; a model whose step changes a small part copies that.
+    fn checkpoint(&self) -> Checkpoint {
+        Box::new(self.clone())
+    }
+
+    /// Puts the model back where [`Model::checkpoint`] was taken, before the step that failed.
+    fn roll_back(&mut self, checkpoint: Checkpoint) -> Result<(), ModelError> {
+        *self =
+            *checkpoint.downcast::<Self>().map_err(|_| ModelError::new("not a checkpoint of this model"))?;
+        Ok(())
+    }
 
     /// Called by `fmi2Terminate`.
     fn terminate(&mut self) -> Result<(), ModelError> {

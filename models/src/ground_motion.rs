@@ -8,8 +8,8 @@
 
 use crate::records::{read_peer, DisplacementRecord};
 use fmu_model::{
-    decode_state, encode_state, si, Capabilities, DefaultExperiment, Experiment, Initial, Model, ModelError,
-    ModelInfo, Progress, StepError, StepInfo, Table, VarType, Variable,
+    decode_state, encode_state, si, Capabilities, Checkpoint, DefaultExperiment, Experiment, Initial, Model,
+    ModelError, ModelInfo, Progress, StepError, StepInfo, Table, VarType, Variable,
 };
 use maglev_bridge::parameter_ranges as ranges;
 use serde::{Deserialize, Serialize};
@@ -315,6 +315,17 @@ impl Model for GroundMotion {
     fn do_step(&mut self, current_time: f64, step: f64) -> Result<StepInfo, StepError> {
         self.time = current_time + step;
         Ok(StepInfo::default())
+    }
+
+    /// A step moves the clock only (the record, read once, is not copied).
+    fn checkpoint(&self) -> Checkpoint {
+        Box::new(self.time)
+    }
+
+    fn roll_back(&mut self, checkpoint: Checkpoint) -> Result<(), ModelError> {
+        self.time =
+            *checkpoint.downcast::<f64>().map_err(|_| ModelError::new("not a checkpoint of this model"))?;
+        Ok(())
     }
 
     fn state_bytes(&self) -> Result<Vec<u8>, ModelError> {

@@ -16,8 +16,8 @@
 //!   accepted internal step.
 
 use fmu_model::{
-    decode_state, encode_state, si, Capabilities, DefaultExperiment, Experiment, Initial, Model, ModelError,
-    ModelInfo, Progress, StepError, StepInfo, Table, UnitDefinition, VarType, Variable,
+    decode_state, encode_state, si, Capabilities, Checkpoint, DefaultExperiment, Experiment, Initial, Model,
+    ModelError, ModelInfo, Progress, StepError, StepInfo, Table, UnitDefinition, VarType, Variable,
 };
 use maglev_bridge::parameter_ranges::{self as ranges, ParameterRange};
 use maglev_bridge::parameters::{LoadModel, Parameters, MAX_MASSES};
@@ -1109,6 +1109,31 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
                 Err(StepError::Discard { message: error.to_string(), last_successful_time: sim.time() })
             }
         }
+    }
+
+    /// A step changes the simulation's dynamic state and the inputs' memory only: the rest
+    /// (parameters, beam, profile) is fixed after initialization. A full clone would cost most
+    /// of a 5 ms step, this copy about a seventh.
+    fn checkpoint(&self) -> Checkpoint {
+        Box::new((self.simulation.as_ref().map(|s| s.state().clone()), self.inputs))
+    }
+
+    /// Rebuilds the simulation from the copied state, as a restored FMU state is (bit for bit
+    /// the outputs it had; costs a model build, only after a failed step).
+    fn roll_back(&mut self, checkpoint: Checkpoint) -> Result<(), ModelError> {
+        let (state, inputs) = *checkpoint
+            .downcast::<(Option<DynamicState>, [TowerInput; 2])>()
+            .map_err(|_| ModelError::new("not a checkpoint of this model"))?;
+        let simulation = match state {
+            Some(state) => Some(
+                Simulation::restore(Snapshot { parameters: self.parameters.clone(), state })
+                    .map_err(|e| ModelError::new(format!("the step's start cannot be rebuilt: {e}")))?,
+            ),
+            None => None,
+        };
+        self.simulation = simulation;
+        self.inputs = inputs;
+        Ok(())
     }
 
     fn state_bytes(&self) -> Result<Vec<u8>, ModelError> {
