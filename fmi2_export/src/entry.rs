@@ -14,11 +14,8 @@ use fmu_model::call::contain_panic;
 use fmu_model::{Interface, LogCategory, Model};
 
 use fmi_export_common::contain_unwind;
-use fmi_export_common::live::{free, into_pointer, live, LiveTag};
+use fmi_export_common::live::{free, into_pointer, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
-use fmi_export_common::state_copy::{
-    deserialize_state, free_state_copy, get_state, serialize_state, serialized_size, set_state,
-};
 use fmi_export_common::text::{c_str, c_str_list, c_text};
 
 use crate::ffi::*;
@@ -27,27 +24,7 @@ use crate::instance::{
 };
 use crate::uri::file_uri_to_path;
 
-/// The instance behind `c`, if it is a live instance of model `M`.
-unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
-    // SAFETY: the importer passes a pointer from the instantiation function (FMI contract).
-    unsafe { live(c, LiveTag::new::<M>(INSTANCE_MAGIC)) }
-}
-
-/// Runs `body` on the instance `c` as function `api`; an invalid `c` gives fmi2Error.
-fn with<M: Model>(
-    c: fmi2Component,
-    api: Api,
-    body: impl FnOnce(&mut Instance<M>) -> CallResult,
-) -> fmi2Status {
-    // The instance-level call catches model panics; this outer guard covers the rest.
-    contain_unwind(fmi2Fatal, || {
-        // SAFETY: see `instance`.
-        match unsafe { instance::<M>(c) } {
-            Some(inst) => inst.call(api, body),
-            None => fmi2Error,
-        }
-    })
-}
+fmi_export_common::instance_entries!(instance: fmi2Component, status: fmi2Status, error: fmi2Error, fatal: fmi2Fatal);
 
 /// fmi2GetTypesPlatform: `"default"`.
 pub fn fmi2GetTypesPlatform<M: Model>() -> fmi2String {
@@ -279,72 +256,10 @@ pub unsafe fn fmi2SetString<M: Model>(
     })
 }
 
-/// fmi2GetFMUstate: a copy of model and layer state (new, or overwriting `*state`).
-pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, api::fmi2GetFMUstate, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { get_state(inst, state) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2SetFMUstate: restores model and layer state from a copy.
-pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, api::fmi2SetFMUstate, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { set_state(inst, state) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2FreeFMUstate: frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.
-pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, api::fmi2FreeFMUstate, |_inst| {
-        // SAFETY: FMI contract.
-        unsafe { free_state_copy::<Instance<M>>(state) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2SerializedFMUstateSize.
-pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    with::<M>(c, api::fmi2SerializedFMUstateSize, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { serialized_size(inst, state, size) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2SerializeFMUstate: `size` must equal fmi2SerializedFMUstateSize.
-pub unsafe fn fmi2SerializeFMUstate<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    buffer: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    with::<M>(c, api::fmi2SerializeFMUstate, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { serialize_state(inst, state, buffer.cast(), size) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2DeSerializeFMUstate: refuses bytes from another model, build or format, and corrupt bytes.
-pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
-    c: fmi2Component,
-    buffer: *const fmi2Byte,
-    size: usize,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    with::<M>(c, api::fmi2DeSerializeFMUstate, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { deserialize_state(inst, buffer.cast(), size, state) }?;
-        Ok(fmi2OK)
-    })
+fmi_export_common::state_entries! {
+    instance: fmi2Component, state: fmi2FMUstate, byte: fmi2Byte, status: fmi2Status, ok: fmi2OK,
+    get: fmi2GetFMUstate, set: fmi2SetFMUstate, free: fmi2FreeFMUstate,
+    size: fmi2SerializedFMUstateSize, serialize: fmi2SerializeFMUstate, deserialize: fmi2DeSerializeFMUstate,
 }
 
 /// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=false).

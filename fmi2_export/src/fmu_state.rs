@@ -4,8 +4,8 @@
 //! the layer fields are the state (u8), the clock, the last step status (i32), the last
 //! successful time (f64) and the terminated flag (u8).
 
-use fmi_export_common::state_copy::{StateCopy, StateHost};
-use fmu_model::state_frame::{check_progress, Clock, FrameId, FrameReader, FrameWriter, Stage};
+use fmi_export_common::state_copy::StateCopy;
+use fmu_model::state_frame::{Clock, FrameId, FrameReader, FrameWriter, Stage};
 use fmu_model::{Interface, Model};
 
 use crate::ffi::fmi2Status;
@@ -21,25 +21,7 @@ const STEP_STATUSES: [fmi2Status; 3] = [crate::ffi::fmi2OK, crate::ffi::fmi2Disc
 /// An FMU state copy: the model (cloned) and the layer state.
 pub(crate) type Snapshot<M> = StateCopy<M, LayerState>;
 
-impl<M: Model> StateHost for Instance<M> {
-    type Model = M;
-    type Layer = LayerState;
-    const COPY_MAGIC: u64 = SNAPSHOT_MAGIC;
-    const STATE_NAME: &'static str = "FMUstate";
-
-    fn parts(&mut self) -> (&Interface, &mut M, &mut LayerState) {
-        (&self.iface, &mut self.model, &mut self.layer)
-    }
-    fn serialize(&self, copy: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
-        serialize(&self.iface, &self.guid, copy)
-    }
-    fn parse<'a>(&self, bytes: &'a [u8]) -> Result<(LayerState, &'a [u8]), Failure> {
-        parse(&self.iface, &self.guid, bytes)
-    }
-    fn check_restored(layer: &LayerState, model: &M) -> Result<(), Failure> {
-        check_progress(stage(layer.phase), layer.phase.name(), layer.time, model.progress())
-    }
-}
+fmi_export_common::state_host!(copy_magic: SNAPSHOT_MAGIC, state_name: "FMUstate", build_id: guid);
 
 /// What the state machine's state says of the model's progress.
 fn stage(phase: Phase) -> Stage {
@@ -70,8 +52,10 @@ pub(crate) fn serialize<M: Model>(
     let payload = snap.model.state_bytes()?;
     let l = &snap.layer;
     let mut w = FrameWriter::new(&frame_id(iface, guid), payload.len());
-    w.u8(l.phase as u8);
-    w.clock(&Clock { time: l.time, experiment: l.experiment, first_step: l.first_step });
+    w.state_and_clock(
+        l.phase as u8,
+        &Clock { time: l.time, experiment: l.experiment, first_step: l.first_step },
+    );
     w.i32(l.last_step_status.0);
     w.f64(l.last_successful_time);
     w.flag(l.terminated);
@@ -86,12 +70,8 @@ pub(crate) fn parse<'a>(
     bytes: &'a [u8],
 ) -> Result<(LayerState, &'a [u8]), Failure> {
     let mut r = FrameReader::open(&frame_id(iface, own_guid), bytes)?;
-    let code = r.u8()?;
-    let phase = Phase::ALL
-        .into_iter()
-        .find(|p| *p as u8 == code)
-        .ok_or_else(|| error("serialized FMU state is corrupt (bad state)"))?;
-    let clock = r.clock()?;
+    let (state, clock) = r.state_and_clock(&Phase::ALL.map(|p| p as u8))?;
+    let phase = Phase::ALL[state];
     let last_step_status = fmi2Status(r.i32()?);
     let last_successful_time = r.f64()?;
     let terminated = r.flag()?;
@@ -133,26 +113,18 @@ pub(crate) fn parse<'a>(
 mod tests {
     use super::*;
     use crate::ffi::fmi2Discard;
+    use fmi_test_harness::{assert_forgeries_refused, Forgery};
 
-    /// A model with no variables: the header is all that is tested here.
-    type Empty = fmi_test_harness::EmptyModel;
-
-    fn bytes_of(layer: LayerState) -> Vec<u8> {
-        let iface = Interface::of::<Empty>().unwrap();
-        serialize(&iface, "{guid}", &Snapshot::new(SNAPSHOT_MAGIC, fmi_test_harness::EmptyModel, layer))
-            .unwrap()
-    }
+    // A model with no variables: the header is all that is tested here.
+    fmi_test_harness::header_acceptance!("{guid}");
 
     #[test]
     fn forged_headers_with_a_valid_checksum_are_refused() {
-        let iface = Interface::of::<Empty>().unwrap();
         let mut good = LayerState::initial();
         good.phase = Phase::StepComplete;
         good.time = 2.5;
         good.last_successful_time = 2.5;
-        assert!(parse(&iface, "{guid}", &bytes_of(good)).is_ok());
-        type Forge = fn(&mut LayerState);
-        let forgeries: [(Forge, &str); 8] = [
+        let forgeries: [Forgery<LayerState>; 8] = [
             (|l| l.phase = Phase::Fatal, "fatal"),
             (|l| l.last_step_status = fmi2Status(99), "status"),
             (|l| l.time = f64::NAN, "not finite"),
@@ -162,17 +134,12 @@ mod tests {
             (|l| l.first_step = Some(f64::INFINITY), "not finite"),
             (|l| l.terminated = true, "terminated"),
         ];
-        for (forge, needle) in forgeries {
-            let mut layer = good;
-            forge(&mut layer);
-            let refusal = parse(&iface, "{guid}", &bytes_of(layer)).map(|_| ()).unwrap_err();
-            assert!(refusal.message.contains(needle), "{} should mention {needle}", refusal.message);
-        }
+        assert_forgeries_refused(good, &forgeries, accepts);
         // A discarded step that asked to terminate is a state the layer reaches itself.
         let mut ended = good;
         ended.phase = Phase::StepFailed;
         ended.last_step_status = fmi2Discard;
         ended.terminated = true;
-        assert!(parse(&iface, "{guid}", &bytes_of(ended)).is_ok());
+        assert_eq!(accepts(ended), Ok(()));
     }
 }

@@ -15,11 +15,8 @@ use fmu_model::call::contain_panic;
 use fmu_model::{Interface, LogCategory, Model};
 
 use fmi_export_common::contain_unwind;
-use fmi_export_common::live::{free, into_pointer, live, LiveTag};
+use fmi_export_common::live::{free, into_pointer, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
-use fmi_export_common::state_copy::{
-    deserialize_state, free_state_copy, get_state, serialize_state, serialized_size, set_state,
-};
 use fmi_export_common::text::{c_str, c_str_list};
 
 use crate::ffi::*;
@@ -28,27 +25,7 @@ use crate::instance::{
 };
 use crate::model_description::{instantiation_token, interface_with_time, time_value_reference};
 
-/// The instance behind `c`, if it is a live instance of model `M`.
-unsafe fn instance<'a, M: Model>(c: fmi3Instance) -> Option<&'a mut Instance<M>> {
-    // SAFETY: the importer passes a pointer from the instantiation function (FMI contract).
-    unsafe { live(c, LiveTag::new::<M>(INSTANCE_MAGIC)) }
-}
-
-/// Runs `body` on the instance `c` as function `api`; an invalid `c` gives fmi3Error.
-fn with<M: Model>(
-    c: fmi3Instance,
-    api: Api,
-    body: impl FnOnce(&mut Instance<M>) -> CallResult,
-) -> fmi3Status {
-    // The instance-level call catches model panics; this outer guard covers the rest.
-    contain_unwind(fmi3Fatal, || {
-        // SAFETY: see `instance`.
-        match unsafe { instance::<M>(c) } {
-            Some(inst) => inst.call(api, body),
-            None => fmi3Error,
-        }
-    })
-}
+fmi_export_common::instance_entries!(instance: fmi3Instance, status: fmi3Status, error: fmi3Error, fatal: fmi3Fatal);
 
 /// Scalar variables only: one value per value reference.
 fn check_counts(n_vr: usize, n_values: usize) -> Result<(), Failure> {
@@ -514,72 +491,10 @@ pub unsafe fn fmi3SetClock<M: Model>(
     })
 }
 
-/// fmi3GetFMUState: a copy of model and layer state (new, or overwriting `*state`).
-pub unsafe fn fmi3GetFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with::<M>(c, api::fmi3GetFMUState, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { get_state(inst, state) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3SetFMUState: restores model and layer state from a copy.
-pub unsafe fn fmi3SetFMUState<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    with::<M>(c, api::fmi3SetFMUState, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { set_state(inst, state) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3FreeFMUState: frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.
-pub unsafe fn fmi3FreeFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with::<M>(c, api::fmi3FreeFMUState, |_inst| {
-        // SAFETY: FMI contract.
-        unsafe { free_state_copy::<Instance<M>>(state) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3SerializedFMUStateSize.
-pub unsafe fn fmi3SerializedFMUStateSize<M: Model>(
-    c: fmi3Instance,
-    state: fmi3FMUState,
-    size: *mut usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SerializedFMUStateSize, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { serialized_size(inst, state, size) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3SerializeFMUState: `size` must equal fmi3SerializedFMUStateSize.
-pub unsafe fn fmi3SerializeFMUState<M: Model>(
-    c: fmi3Instance,
-    state: fmi3FMUState,
-    buffer: *mut fmi3Byte,
-    size: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SerializeFMUState, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { serialize_state(inst, state, buffer.cast(), size) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3DeserializeFMUState: refuses bytes from another model, build or format, and corrupt bytes.
-pub unsafe fn fmi3DeserializeFMUState<M: Model>(
-    c: fmi3Instance,
-    buffer: *const fmi3Byte,
-    size: usize,
-    state: *mut fmi3FMUState,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3DeserializeFMUState, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { deserialize_state(inst, buffer.cast(), size, state) }?;
-        Ok(fmi3OK)
-    })
+fmi_export_common::state_entries! {
+    instance: fmi3Instance, state: fmi3FMUState, byte: fmi3Byte, status: fmi3Status, ok: fmi3OK,
+    get: fmi3GetFMUState, set: fmi3SetFMUState, free: fmi3FreeFMUState,
+    size: fmi3SerializedFMUStateSize, serialize: fmi3SerializeFMUState, deserialize: fmi3DeserializeFMUState,
 }
 
 /// fmi3GetOutputDerivatives: up to maxOutputDerivativeOrder.

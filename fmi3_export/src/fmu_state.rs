@@ -4,8 +4,8 @@
 //! 2.0 build's bytes are refused) and the instantiation token; the layer fields are the state
 //! (u8), the clock and the terminate request (u8).
 
-use fmi_export_common::state_copy::{StateCopy, StateHost};
-use fmu_model::state_frame::{check_progress, Clock, FrameId, FrameReader, FrameWriter, Stage};
+use fmi_export_common::state_copy::StateCopy;
+use fmu_model::state_frame::{Clock, FrameId, FrameReader, FrameWriter, Stage};
 use fmu_model::{Interface, Model};
 
 use crate::instance::{error, Failure, Instance, LayerState, Phase};
@@ -18,25 +18,7 @@ const FORMAT_VERSION: u16 = 1;
 /// An FMU state copy: the model (cloned) and the layer state.
 pub(crate) type Snapshot<M> = StateCopy<M, LayerState>;
 
-impl<M: Model> StateHost for Instance<M> {
-    type Model = M;
-    type Layer = LayerState;
-    const COPY_MAGIC: u64 = SNAPSHOT_MAGIC;
-    const STATE_NAME: &'static str = "FMUState";
-
-    fn parts(&mut self) -> (&Interface, &mut M, &mut LayerState) {
-        (&self.iface, &mut self.model, &mut self.layer)
-    }
-    fn serialize(&self, copy: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
-        serialize(&self.iface, &self.token, copy)
-    }
-    fn parse<'a>(&self, bytes: &'a [u8]) -> Result<(LayerState, &'a [u8]), Failure> {
-        parse(&self.iface, &self.token, bytes)
-    }
-    fn check_restored(layer: &LayerState, model: &M) -> Result<(), Failure> {
-        check_progress(stage(layer.phase), layer.phase.name(), layer.time, model.progress())
-    }
-}
+fmi_export_common::state_host!(copy_magic: SNAPSHOT_MAGIC, state_name: "FMUState", build_id: token);
 
 /// What the state machine's state says of the model's progress.
 fn stage(phase: Phase) -> Stage {
@@ -67,8 +49,10 @@ pub(crate) fn serialize<M: Model>(
     let payload = snap.model.state_bytes()?;
     let l = &snap.layer;
     let mut w = FrameWriter::new(&frame_id(iface, token), payload.len());
-    w.u8(l.phase as u8);
-    w.clock(&Clock { time: l.time, experiment: l.experiment, first_step: l.first_step });
+    w.state_and_clock(
+        l.phase as u8,
+        &Clock { time: l.time, experiment: l.experiment, first_step: l.first_step },
+    );
     w.flag(l.terminate_requested);
     Ok(w.finish(&payload))
 }
@@ -81,12 +65,8 @@ pub(crate) fn parse<'a>(
     bytes: &'a [u8],
 ) -> Result<(LayerState, &'a [u8]), Failure> {
     let mut r = FrameReader::open(&frame_id(iface, own_token), bytes)?;
-    let code = r.u8()?;
-    let phase = Phase::ALL
-        .into_iter()
-        .find(|p| *p as u8 == code)
-        .ok_or_else(|| error("serialized FMU state is corrupt (bad state)"))?;
-    let clock = r.clock()?;
+    let (state, clock) = r.state_and_clock(&Phase::ALL.map(|p| p as u8))?;
+    let phase = Phase::ALL[state];
     let terminate_requested = r.flag()?;
     let payload = r.payload()?;
     // The checksum guards against damage, not against a header written by hand: check it like
@@ -114,26 +94,21 @@ pub(crate) fn parse<'a>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmi_test_harness::{assert_forgeries_refused, Forgery};
 
-    /// A model with no variables: the header is all that is tested here.
-    type Empty = fmi_test_harness::EmptyModel;
-
-    fn bytes_of(layer: LayerState) -> Vec<u8> {
-        let iface = Interface::of::<Empty>().unwrap();
-        serialize(&iface, "{token}", &Snapshot::new(SNAPSHOT_MAGIC, fmi_test_harness::EmptyModel, layer))
-            .unwrap()
-    }
+    // A model with no variables: the header is all that is tested here.
+    fmi_test_harness::header_acceptance!("{token}");
 
     #[test]
     fn forged_headers_with_a_valid_checksum_are_refused() {
-        let iface = Interface::of::<Empty>().unwrap();
         let mut good = LayerState::initial();
         good.phase = Phase::StepMode;
         good.time = 2.5;
-        assert!(parse(&iface, "{token}", &bytes_of(good)).is_ok());
-        assert!(parse(&iface, "{other}", &bytes_of(good)).map(|_| ()).unwrap_err().message.contains("token"));
-        type Forge = fn(&mut LayerState);
-        let forgeries: [(Forge, &str); 6] = [
+        let iface = Interface::of::<fmi_test_harness::EmptyModel>().unwrap();
+        let copy = Snapshot::new(SNAPSHOT_MAGIC, fmi_test_harness::EmptyModel, good);
+        let bytes = serialize(&iface, "{token}", &copy).unwrap();
+        assert!(parse(&iface, "{other}", &bytes).unwrap_err().message.contains("token"));
+        let forgeries: [Forgery<LayerState>; 6] = [
             (|l| l.phase = Phase::Fatal, "fatal"),
             (|l| l.time = f64::NAN, "not finite"),
             (|l| l.time = -1.0, "no sequence"),
@@ -147,11 +122,6 @@ mod tests {
                 "terminate request",
             ),
         ];
-        for (forge, needle) in forgeries {
-            let mut layer = good;
-            forge(&mut layer);
-            let refusal = parse(&iface, "{token}", &bytes_of(layer)).map(|_| ()).unwrap_err();
-            assert!(refusal.message.contains(needle), "{} should mention {needle}", refusal.message);
-        }
+        assert_forgeries_refused(good, &forgeries, accepts);
     }
 }

@@ -7,6 +7,7 @@
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+pub mod entries;
 pub mod live;
 pub mod pointers;
 pub mod state_copy;

@@ -213,3 +213,37 @@ pub unsafe fn deserialize_state<H: StateHost>(
     // SAFETY: FMI contract.
     unsafe { store_state(slot, copy, tag::<H>(), H::STATE_NAME) }
 }
+
+/// Implements [`StateHost`] for the layer's `Instance<M>` (with fields `iface`, `model`,
+/// `layer` and the build identity `$build_id`), given its copy magic and the standard's
+/// spelling of the FMU state; the layer's `serialize`, `parse` and `stage` functions, its
+/// `LayerState` (with `phase` and `time`) and `Snapshot` must be in scope.
+#[macro_export]
+macro_rules! state_host {
+    (copy_magic: $magic:expr, state_name: $name:literal, build_id: $build_id:ident $(,)?) => {
+        impl<M: Model> $crate::state_copy::StateHost for Instance<M> {
+            type Model = M;
+            type Layer = LayerState;
+            const COPY_MAGIC: u64 = $magic;
+            const STATE_NAME: &'static str = $name;
+
+            fn parts(&mut self) -> (&Interface, &mut M, &mut LayerState) {
+                (&self.iface, &mut self.model, &mut self.layer)
+            }
+            fn serialize(&self, copy: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
+                serialize(&self.iface, &self.$build_id, copy)
+            }
+            fn parse<'a>(&self, bytes: &'a [u8]) -> Result<(LayerState, &'a [u8]), Failure> {
+                parse(&self.iface, &self.$build_id, bytes)
+            }
+            fn check_restored(layer: &LayerState, model: &M) -> Result<(), Failure> {
+                fmu_model::state_frame::check_progress(
+                    stage(layer.phase),
+                    layer.phase.name(),
+                    layer.time,
+                    model.progress(),
+                )
+            }
+        }
+    };
+}

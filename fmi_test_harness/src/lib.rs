@@ -35,7 +35,7 @@ pub use functions::{Functions, FUNCTION_NAMES};
 pub use instance::{Instance, Instantiated};
 pub use library::{FmuLibrary, LoadError};
 pub use logger::{Log, Record};
-pub use state_bytes::{fix_checksum, layer_fields_at};
+pub use state_bytes::{assert_forgeries_refused, fix_checksum, layer_fields_at, Forgery};
 pub use variables::VariableTable;
 
 /// `file:` URI of a local folder, as fmi2Instantiate takes its resource location.

@@ -169,6 +169,13 @@ impl FrameWriter {
         self.opt(c.first_step);
     }
 
+    /// Appends the state machine's state (one byte) and the clock, the first fields of every
+    /// layer.
+    pub fn state_and_clock(&mut self, state: u8, clock: &Clock) {
+        self.u8(state);
+        self.clock(clock);
+    }
+
     /// Appends the model's bytes and the checksum.
     pub fn finish(mut self, payload: &[u8]) -> Vec<u8> {
         self.out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
@@ -245,6 +252,17 @@ impl<'a> FrameReader<'a> {
     fn str(&mut self) -> Result<&'a str, Failure> {
         let n = u32::from_le_bytes(self.array()?) as usize;
         std::str::from_utf8(self.take(n)?).map_err(|_| error("serialized FMU state is corrupt (bad text)"))
+    }
+
+    /// Reads the state machine's state (one byte, one of `codes`: its index there) and the
+    /// clock, the first fields of every layer.
+    pub fn state_and_clock(&mut self, codes: &[u8]) -> Result<(usize, Clock), Failure> {
+        let code = self.u8()?;
+        let state = codes
+            .iter()
+            .position(|c| *c == code)
+            .ok_or_else(|| error("serialized FMU state is corrupt (bad state)"))?;
+        Ok((state, self.clock()?))
     }
 
     /// Reads a byte.

@@ -1,0 +1,111 @@
+//! The C entry glue both layers write alike, as macros that each layer expands with its own
+//! names and C types: finding the live instance behind the importer's pointer and running a
+//! call on it ([`instance_entries!`]), and the six FMU-state functions ([`state_entries!`]),
+//! which forward to [`crate::state_copy`]. What differs between the standards (the state
+//! machine, `call`/`fail`, the statuses) stays in each layer: the macros name the layer's
+//! `Instance`, `Api`, `api`, `CallResult` and `INSTANCE_MAGIC`, which must be in scope.
+
+/// Defines `instance(c)` (the live `Instance<M>` behind an instance pointer, or `None`) and
+/// `with(c, api, body)` (runs `body` as function `api` on it; an invalid pointer gives
+/// `$error`, a panic outside the instance's own guard `$fatal`).
+#[macro_export]
+macro_rules! instance_entries {
+    (instance: $c_instance:ty, status: $status:ty, error: $error:expr, fatal: $fatal:expr $(,)?) => {
+        /// The instance behind `c`, if it is a live instance of model `M`.
+        unsafe fn instance<'a, M: Model>(c: $c_instance) -> Option<&'a mut Instance<M>> {
+            // SAFETY: the importer passes a pointer from the instantiation function (FMI contract).
+            unsafe { $crate::live::live(c, $crate::live::LiveTag::new::<M>(INSTANCE_MAGIC)) }
+        }
+
+        #[doc = concat!("Runs `body` on the instance `c` as function `api`; an invalid `c` gives ", stringify!($error), ".")]
+        fn with<M: Model>(
+            c: $c_instance,
+            api: Api,
+            body: impl FnOnce(&mut Instance<M>) -> CallResult,
+        ) -> $status {
+            // The instance-level call catches model panics; this outer guard covers the rest.
+            $crate::contain_unwind($fatal, || {
+                // SAFETY: see `instance`.
+                match unsafe { instance::<M>(c) } {
+                    Some(inst) => inst.call(api, body),
+                    None => $error,
+                }
+            })
+        }
+    };
+}
+
+/// Defines the six FMU-state functions (Get, Set, Free, SerializedSize, Serialize, Deserialize)
+/// under the layer's names, forwarding to [`crate::state_copy`] inside `with`.
+#[macro_export]
+macro_rules! state_entries {
+    (
+        instance: $c_instance:ty, state: $state:ty, byte: $byte:ty, status: $status:ty, ok: $ok:expr,
+        get: $get:ident, set: $set:ident, free: $free:ident,
+        size: $size:ident, serialize: $serialize:ident, deserialize: $deserialize:ident $(,)?
+    ) => {
+        #[doc = concat!(stringify!($get), ": a copy of model and layer state (new, or overwriting `*state`).")]
+        pub unsafe fn $get<M: Model>(c: $c_instance, state: *mut $state) -> $status {
+            with::<M>(c, api::$get, |inst| {
+                // SAFETY: FMI contract.
+                unsafe { $crate::state_copy::get_state(inst, state) }?;
+                Ok($ok)
+            })
+        }
+
+        #[doc = concat!(stringify!($set), ": restores model and layer state from a copy.")]
+        pub unsafe fn $set<M: Model>(c: $c_instance, state: $state) -> $status {
+            with::<M>(c, api::$set, |inst| {
+                // SAFETY: FMI contract.
+                unsafe { $crate::state_copy::set_state(inst, state) }?;
+                Ok($ok)
+            })
+        }
+
+        #[doc = concat!(stringify!($free), ": frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.")]
+        pub unsafe fn $free<M: Model>(c: $c_instance, state: *mut $state) -> $status {
+            with::<M>(c, api::$free, |_inst| {
+                // SAFETY: FMI contract.
+                unsafe { $crate::state_copy::free_state_copy::<Instance<M>>(state) }?;
+                Ok($ok)
+            })
+        }
+
+        #[doc = concat!(stringify!($size), ".")]
+        pub unsafe fn $size<M: Model>(c: $c_instance, state: $state, size: *mut usize) -> $status {
+            with::<M>(c, api::$size, |inst| {
+                // SAFETY: FMI contract.
+                unsafe { $crate::state_copy::serialized_size(inst, state, size) }?;
+                Ok($ok)
+            })
+        }
+
+        #[doc = concat!(stringify!($serialize), ": `size` must equal ", stringify!($size), ".")]
+        pub unsafe fn $serialize<M: Model>(
+            c: $c_instance,
+            state: $state,
+            buffer: *mut $byte,
+            size: usize,
+        ) -> $status {
+            with::<M>(c, api::$serialize, |inst| {
+                // SAFETY: FMI contract.
+                unsafe { $crate::state_copy::serialize_state(inst, state, buffer.cast(), size) }?;
+                Ok($ok)
+            })
+        }
+
+        #[doc = concat!(stringify!($deserialize), ": refuses bytes from another model, build or format, and corrupt bytes.")]
+        pub unsafe fn $deserialize<M: Model>(
+            c: $c_instance,
+            buffer: *const $byte,
+            size: usize,
+            state: *mut $state,
+        ) -> $status {
+            with::<M>(c, api::$deserialize, |inst| {
+                // SAFETY: FMI contract.
+                unsafe { $crate::state_copy::deserialize_state(inst, buffer.cast(), size, state) }?;
+                Ok($ok)
+            })
+        }
+    };
+}
