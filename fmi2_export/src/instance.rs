@@ -5,8 +5,7 @@ use std::ffi::{c_char, CString};
 use std::path::PathBuf;
 
 use fmu_model::call::{
-    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, get_all,
-    output_derivatives, set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
+    checked_experiment, checked_step_end, discarded_at, Function, LogSwitches, SettingPhase,
 };
 use fmu_model::{
     Causality, Experiment, Interface, LogCategory, Model, StepError, VarType, Variability, Variable,
@@ -248,82 +247,15 @@ impl<M: Model> Instance<M> {
         self.logger.log(self.name.as_ptr(), category, status, message);
     }
 
-    /// Runs `body` as function `api`: checks the state, catches panics, logs failures and
-    /// moves to the error (or fatal) state on fmi2Error (fmi2Fatal).
-    pub(crate) fn call(&mut self, api: Api, body: impl FnOnce(&mut Self) -> CallResult) -> fmi2Status {
-        if self.logger.enabled(LogCategory::Calls) {
-            self.log(
-                LogCategory::Calls,
-                fmi2OK,
-                &format!("{} (state {})", api.name, self.layer.phase.name()),
-            );
-        }
-        let phase = self.layer.phase;
-        let states = Phase::ALL.map(|p| (p as u8, p.name()));
-        let result =
-            api.check_state((phase as u8, phase.name()), &states).and_then(|()| contain_panic(|| body(self)));
-        match result {
-            Ok(status) => status,
-            Err(failure) => self.fail(api, failure),
-        }
+    fmi_export_common::instance_methods! {
+        status: fmi2Status, ok: fmi2OK, error: fmi2Error, fatal: fmi2Fatal,
+        error_state: Phase::Error, fatal_state: Phase::Fatal, stepping_state: Phase::StepComplete,
+        boolean: fmi2Boolean,
     }
 
-    fn fail(&mut self, api: Api, failure: Failure) -> fmi2Status {
-        let (category, status) = if failure.fatal || self.layer.phase == Phase::Fatal {
-            self.layer.phase = Phase::Fatal;
-            (LogCategory::Fatal, fmi2Fatal)
-        } else {
-            self.layer.phase = Phase::Error;
-            (LogCategory::Error, fmi2Error)
-        };
-        self.log(category, status, &format!("{}: {}", api.name, failure.message));
-        status
-    }
-
-    /// The variable `vr`, which must have base type `t`.
-    fn variable(&self, vr: u32, t: VarType) -> Result<&Variable, Failure> {
-        typed_variable(&self.iface, vr, t, var_type_name)
-    }
-
-    /// Checks that `vr` may be set to `value` now (type, causality rules, bounds).
-    fn check_set(&self, vr: u32, t: VarType, value: Option<f64>) -> Result<(), Failure> {
-        let phase = self.layer.phase;
-        let v = self.variable(vr, t)?;
-        check_set(v, settable(v, phase.setting_phase()), phase.name(), value)
-    }
-
-    pub(crate) fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
-        get_all(&self.iface, var_type_name, VarType::Real, vrs, out, |vr| self.model.get_real(vr))?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        get_all(&self.iface, var_type_name, VarType::Integer, vrs, out, |vr| self.model.get_integer(vr))?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [fmi2Boolean]) -> CallResult {
-        let read = |vr| Ok(if self.model.get_boolean(vr)? { fmi2True } else { fmi2False });
-        get_all(&self.iface, var_type_name, VarType::Boolean, vrs, out, read)?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Real, Some(x));
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_real(vr, x))?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Integer, Some(f64::from(x)));
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_integer(vr, x))?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[fmi2Boolean]) -> CallResult {
-        let check = |inst: &Self, vr, _| inst.check_set(vr, VarType::Boolean, None);
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_boolean(vr, x != fmi2False))?;
-        Ok(fmi2OK)
+    /// FMI 2.0 has no variable the layer answers itself.
+    fn layer_variable(&self, _vr: u32) -> Option<f64> {
+        None
     }
 
     /// There are no String variables: any value reference is an error.
@@ -343,11 +275,6 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> CallResult {
-        self.logger.switches.switch(on, categories)?;
-        Ok(fmi2OK)
-    }
-
     pub(crate) fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -364,24 +291,6 @@ impl<M: Model> Instance<M> {
         let experiment = self.layer.experiment;
         self.model.enter_initialization(&experiment)?;
         self.layer.phase = Phase::InitializationMode;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn exit_initialization(&mut self) -> CallResult {
-        self.model.exit_initialization()?;
-        self.layer.phase = Phase::StepComplete;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn terminate(&mut self) -> CallResult {
-        self.model.terminate()?;
-        self.layer.phase = Phase::Terminated;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn reset(&mut self) -> CallResult {
-        self.model = M::instantiate(self.resource_dir.as_deref())?;
-        self.layer = LayerState::initial();
         Ok(fmi2OK)
     }
 
@@ -458,12 +367,6 @@ impl<M: Model> Instance<M> {
         for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
             self.model.set_real_input_derivative(*vr, *order as u32, *x)?;
         }
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn get_output_derivatives(&self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
-        let read = |vr, order| self.model.get_real_output_derivative(vr, order);
-        output_derivatives(&self.iface, var_type_name, vrs, orders, out, read)?;
         Ok(fmi2OK)
     }
 

@@ -275,7 +275,7 @@ pub unsafe fn fmi3GetFloat64<M: Model>(
         check_counts(nvr, n_values)?;
         // SAFETY: FMI contract: `nvr` elements each.
         let (vrs, out) = unsafe { (slice(vr, nvr, "valueReferences")?, slice_mut(values, nvr, "values")?) };
-        inst.get_float64(vrs, out)
+        inst.get_real(vrs, out)
     })
 }
 
@@ -291,7 +291,7 @@ pub unsafe fn fmi3GetInt32<M: Model>(
         check_counts(nvr, n_values)?;
         // SAFETY: FMI contract: `nvr` elements each.
         let (vrs, out) = unsafe { (slice(vr, nvr, "valueReferences")?, slice_mut(values, nvr, "values")?) };
-        inst.get_int32(vrs, out)
+        inst.get_integer(vrs, out)
     })
 }
 
@@ -324,7 +324,7 @@ pub unsafe fn fmi3SetFloat64<M: Model>(
         check_counts(nvr, n_values)?;
         // SAFETY: FMI contract: `nvr` elements each.
         let (vrs, values) = unsafe { (slice(vr, nvr, "valueReferences")?, slice(values, nvr, "values")?) };
-        inst.set_float64(vrs, values)
+        inst.set_real(vrs, values)
     })
 }
 
@@ -340,7 +340,7 @@ pub unsafe fn fmi3SetInt32<M: Model>(
         check_counts(nvr, n_values)?;
         // SAFETY: FMI contract: `nvr` elements each.
         let (vrs, values) = unsafe { (slice(vr, nvr, "valueReferences")?, slice(values, nvr, "values")?) };
-        inst.set_int32(vrs, values)
+        inst.set_integer(vrs, values)
     })
 }
 

@@ -4,8 +4,7 @@
 use std::path::PathBuf;
 
 use fmu_model::call::{
-    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, get_all,
-    output_derivatives, set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
+    checked_experiment, checked_step_end, discarded_at, Function, LogSwitches, SettingPhase,
 };
 use fmu_model::{Experiment, Interface, LogCategory, Model, StepError, VarType, Variable};
 
@@ -262,41 +261,15 @@ impl<M: Model> Instance<M> {
         self.logger.log(category, status, message);
     }
 
-    /// Runs `body` as function `api`: checks the state, catches panics, logs failures and
-    /// moves to Terminated (or the fatal state) on fmi3Error (fmi3Fatal).
-    pub(crate) fn call(&mut self, api: Api, body: impl FnOnce(&mut Self) -> CallResult) -> fmi3Status {
-        if self.logger.enabled(LogCategory::Calls) {
-            self.log(
-                LogCategory::Calls,
-                fmi3OK,
-                &format!("{} (state {})", api.name, self.layer.phase.name()),
-            );
-        }
-        let phase = self.layer.phase;
-        let states = Phase::ALL.map(|p| (p as u8, p.name()));
-        let result =
-            api.check_state((phase as u8, phase.name()), &states).and_then(|()| contain_panic(|| body(self)));
-        match result {
-            Ok(status) => status,
-            Err(failure) => self.fail(api, failure),
-        }
+    fmi_export_common::instance_methods! {
+        status: fmi3Status, ok: fmi3OK, error: fmi3Error, fatal: fmi3Fatal,
+        error_state: Phase::Terminated, fatal_state: Phase::Fatal, stepping_state: Phase::StepMode,
+        boolean: u8,
     }
 
-    fn fail(&mut self, api: Api, failure: Failure) -> fmi3Status {
-        let (category, status) = if failure.fatal || self.layer.phase == Phase::Fatal {
-            self.layer.phase = Phase::Fatal;
-            (LogCategory::Fatal, fmi3Fatal)
-        } else {
-            self.layer.phase = Phase::Terminated;
-            (LogCategory::Error, fmi3Error)
-        };
-        self.log(category, status, &format!("{}: {}", api.name, failure.message));
-        status
-    }
-
-    /// The variable `vr`, which must have base type `t`.
-    pub(crate) fn variable(&self, vr: u32, t: VarType) -> Result<&Variable, Failure> {
-        typed_variable(&self.iface, vr, t, var_type_name)
+    /// `time` is the layer's clock, not a model variable: it advances only by fmi3DoStep.
+    fn layer_variable(&self, vr: u32) -> Option<f64> {
+        (vr == self.time_vr).then_some(self.layer.time)
     }
 
     /// A value reference used with a type this FMU has no variables of (Float32, Int8, String, ...).
@@ -316,56 +289,6 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Checks that `vr` may be set to `value` now (type, causality rules, bounds).
-    fn check_set(&self, vr: u32, t: VarType, value: Option<f64>) -> Result<(), Failure> {
-        let phase = self.layer.phase;
-        let v = self.variable(vr, t)?;
-        // `time` is the layer's: it advances only by fmi3DoStep.
-        let allowed = vr != self.time_vr && settable(v, phase.setting_phase());
-        check_set(v, allowed, phase.name(), value)
-    }
-
-    pub(crate) fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
-        // `time` is the layer's clock, not a model variable.
-        let read = |vr| if vr == self.time_vr { Ok(self.layer.time) } else { self.model.get_real(vr) };
-        get_all(&self.iface, var_type_name, VarType::Real, vrs, out, read)?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn get_int32(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        get_all(&self.iface, var_type_name, VarType::Integer, vrs, out, |vr| self.model.get_integer(vr))?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [u8]) -> CallResult {
-        let read = |vr| Ok(u8::from(self.model.get_boolean(vr)?));
-        get_all(&self.iface, var_type_name, VarType::Boolean, vrs, out, read)?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Real, Some(x));
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_real(vr, x))?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Integer, Some(f64::from(x)));
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_integer(vr, x))?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[u8]) -> CallResult {
-        let check = |inst: &Self, vr, _| inst.check_set(vr, VarType::Boolean, None);
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_boolean(vr, x != 0))?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> CallResult {
-        self.logger.switches.switch(on, categories)?;
-        Ok(fmi3OK)
-    }
-
     /// fmi3EnterInitializationMode: the experiment (FMI 3.0 has no fmi3SetupExperiment).
     pub(crate) fn enter_initialization(
         &mut self,
@@ -378,24 +301,6 @@ impl<M: Model> Instance<M> {
         self.layer.experiment = experiment;
         self.layer.time = start;
         self.layer.phase = Phase::InitializationMode;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn exit_initialization(&mut self) -> CallResult {
-        self.model.exit_initialization()?;
-        self.layer.phase = Phase::StepMode;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn terminate(&mut self) -> CallResult {
-        self.model.terminate()?;
-        self.layer.phase = Phase::Terminated;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn reset(&mut self) -> CallResult {
-        self.model = M::instantiate(self.resource_dir.as_deref())?;
-        self.layer = LayerState::initial();
         Ok(fmi3OK)
     }
 
@@ -458,11 +363,5 @@ impl<M: Model> Instance<M> {
             }
             Err(StepError::Error(e)) => Err(e.into()),
         }
-    }
-
-    pub(crate) fn get_output_derivatives(&self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
-        let read = |vr, order| self.model.get_real_output_derivative(vr, order);
-        output_derivatives(&self.iface, var_type_name, vrs, orders, out, read)?;
-        Ok(fmi3OK)
     }
 }

@@ -7,6 +7,7 @@
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+pub mod call_path;
 pub mod entries;
 pub mod live;
 pub mod pointers;
