@@ -10,11 +10,11 @@
 
 use std::ptr;
 
-use fmu_model::call::contain_panic;
-use fmu_model::{Interface, LogCategory, Model};
+use fmu_model::call::{check_build_id, instantiate_model, model_interface};
+use fmu_model::{LogCategory, Model};
 
 use fmi_export_common::contain_unwind;
-use fmi_export_common::live::{free, into_pointer, LiveTag};
+use fmi_export_common::live::{into_pointer, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
 use fmi_export_common::text::{c_str, c_str_list, c_text};
 
@@ -24,7 +24,7 @@ use crate::instance::{
 };
 use crate::uri::file_uri_to_path;
 
-fmi_export_common::instance_entries!(instance: fmi2Component, status: fmi2Status, error: fmi2Error, fatal: fmi2Fatal);
+fmi_export_common::instance_entries!(instance: fmi2Component, status: fmi2Status, error: fmi2Error, fatal: fmi2Fatal, free: fmi2FreeInstance);
 
 /// fmi2GetTypesPlatform: `"default"`.
 pub fn fmi2GetTypesPlatform<M: Model>() -> fmi2String {
@@ -86,19 +86,13 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 fmu_type.0
             ));
         }
-        let iface = match contain_panic(|| Ok(Interface::of::<M>())) {
-            Ok(Ok(iface)) => iface,
-            Ok(Err(e)) => return fail(format!("the model's variable table is invalid: {e}")),
-            Err(failure) => return fail(failure.message),
-        };
-        let Some(guid) = (unsafe { c_str(guid) }) else {
-            return fail("fmuGUID is NULL or not UTF-8".into());
+        let iface = match model_interface::<M>() {
+            Ok(iface) => iface,
+            Err(message) => return fail(message),
         };
         let own_guid = crate::model_description::guid(&iface);
-        if guid != own_guid {
-            return fail(format!(
-                "fmuGUID {guid} does not match this binary's GUID {own_guid} (modelDescription.xml and binary are from different builds)"
-            ));
+        if let Err(message) = check_build_id(unsafe { c_str(guid) }, &own_guid, "fmuGUID", "GUID") {
+            return fail(message);
         }
         let resource_dir = match unsafe { c_str(resource_location) } {
             None => None,
@@ -115,9 +109,9 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 path
             }
         };
-        let model = match contain_panic(|| Ok(M::instantiate(resource_dir.as_deref())?)) {
+        let model = match instantiate_model::<M>(resource_dir.as_deref()) {
             Ok(m) => m,
-            Err(failure) => return fail(failure.message),
+            Err(message) => return fail(message),
         };
         let inst = Instance {
             tag: LiveTag::new::<M>(INSTANCE_MAGIC),
@@ -141,16 +135,6 @@ pub unsafe fn fmi2Instantiate<M: Model>(
     contain_unwind(ptr::null_mut(), body)
 }
 
-/// fmi2FreeInstance: frees the instance; NULL and unknown pointers are ignored.
-pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
-    contain_unwind((), || {
-        // SAFETY: a live instance was allocated by `Box` in fmi2Instantiate.
-        if let Some(inst) = unsafe { instance::<M>(c) } {
-            unsafe { free(inst) };
-        }
-    });
-}
-
 /// fmi2SetupExperiment: stores tolerance, start and stop time.
 pub unsafe fn fmi2SetupExperiment<M: Model>(
     c: fmi2Component,
@@ -167,24 +151,16 @@ pub unsafe fn fmi2SetupExperiment<M: Model>(
     })
 }
 
-/// fmi2EnterInitializationMode.
-pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, api::fmi2EnterInitializationMode, |inst| inst.enter_initialization())
-}
-
-/// fmi2ExitInitializationMode: the model validates its parameters.
-pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, api::fmi2ExitInitializationMode, |inst| inst.exit_initialization())
-}
-
-/// fmi2Terminate.
-pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, api::fmi2Terminate, |inst| inst.terminate())
-}
-
-/// fmi2Reset: a fresh model, state instantiated, logging settings kept.
-pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, api::fmi2Reset, |inst| inst.reset())
+fmi_export_common::forward_entries! {
+    instance: fmi2Component, status: fmi2Status;
+    /// fmi2EnterInitializationMode.
+    fmi2EnterInitializationMode => enter_initialization;
+    /// fmi2ExitInitializationMode: the model validates its parameters.
+    fmi2ExitInitializationMode => exit_initialization;
+    /// fmi2Terminate.
+    fmi2Terminate => terminate;
+    /// fmi2Reset: a fresh model, state instantiated, logging settings kept.
+    fmi2Reset => reset;
 }
 
 macro_rules! getter {
@@ -404,26 +380,16 @@ pub unsafe fn fmi2GetStringStatus<M: Model>(
     status_call::<M, _>(c, api::fmi2GetStringStatus, s, value, |_| None)
 }
 
-macro_rules! model_exchange {
-    ($($name:ident($($arg:ident: $t:ty),*);)*) => {$(
-        /// Model Exchange function: fmi2Error (this FMU is Co-Simulation only).
-        pub unsafe fn $name<M: Model>(c: fmi2Component, $(_: $t),*) -> fmi2Status {
-            with::<M>(c, api::$name, |_| {
-                Err(error("Model Exchange is not supported: this FMU implements Co-Simulation only"))
-            })
-        }
-    )*};
-}
-
-model_exchange! {
-    fmi2EnterEventMode();
-    fmi2NewDiscreteStates(info: *mut fmi2EventInfo);
-    fmi2EnterContinuousTimeMode();
-    fmi2CompletedIntegratorStep(no_set: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean);
-    fmi2SetTime(time: fmi2Real);
-    fmi2SetContinuousStates(x: *const fmi2Real, nx: usize);
-    fmi2GetDerivatives(dx: *mut fmi2Real, nx: usize);
-    fmi2GetEventIndicators(z: *mut fmi2Real, nz: usize);
-    fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize);
-    fmi2GetNominalsOfContinuousStates(x: *mut fmi2Real, nx: usize);
+fmi_export_common::refused_entries! {
+    instance: fmi2Component, status: fmi2Status;
+    fmi2EnterEventMode() => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2NewDiscreteStates(info: *mut fmi2EventInfo) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2EnterContinuousTimeMode() => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2CompletedIntegratorStep(no_set: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2SetTime(time: fmi2Real) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2SetContinuousStates(x: *const fmi2Real, nx: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2GetDerivatives(dx: *mut fmi2Real, nx: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2GetEventIndicators(z: *mut fmi2Real, nz: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2GetNominalsOfContinuousStates(x: *mut fmi2Real, nx: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
 }

@@ -19,68 +19,26 @@ use crate::ffi::*;
 /// Marks live instances (`"FMI2INST"`); cleared when the instance is freed.
 pub(crate) const INSTANCE_MAGIC: u64 = u64::from_be_bytes(*b"FMI2INST");
 
-/// States of the FMI 2.0 Co-Simulation state machine that this layer can reach
-/// (no asynchronous doStep, so never stepInProgress or stepCanceled).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Phase {
-    Instantiated = 1,
-    InitializationMode = 2,
-    StepComplete = 4,
-    StepFailed = 8,
-    Terminated = 16,
-    Error = 32,
-    Fatal = 64,
-}
-
-impl Phase {
-    pub(crate) const ALL: [Phase; 7] = [
-        Phase::Instantiated,
-        Phase::InitializationMode,
-        Phase::StepComplete,
-        Phase::StepFailed,
-        Phase::Terminated,
-        Phase::Error,
-        Phase::Fatal,
-    ];
-
-    /// Name as in the FMI 2.0 state machine.
-    pub(crate) fn name(self) -> &'static str {
-        match self {
-            Phase::Instantiated => "instantiated",
-            Phase::InitializationMode => "initializationMode",
-            Phase::StepComplete => "stepComplete",
-            Phase::StepFailed => "stepFailed",
-            Phase::Terminated => "terminated",
-            Phase::Error => "error",
-            Phase::Fatal => "fatal",
-        }
-    }
+fmi_export_common::state_machine! {
+    /// States of the FMI 2.0 Co-Simulation state machine that this layer can reach
+    /// (no asynchronous doStep, so never stepInProgress or stepCanceled).
+    Instantiated = 1, "instantiated", INST;
+    InitializationMode = 2, "initializationMode", INIT;
+    StepComplete = 4, "stepComplete", DONE;
+    StepFailed = 8, "stepFailed", FAIL;
+    Terminated = 16, "terminated", TERM;
+    Error = 32, "error", ERR;
+    Fatal = 64, "fatal", FATAL;
 }
 
 /// An FMI function: its name and the states (bits of [`Phase`]) it may be called in.
 pub(crate) type Api = Function;
 
-const INST: u8 = Phase::Instantiated as u8;
-const INIT: u8 = Phase::InitializationMode as u8;
-const DONE: u8 = Phase::StepComplete as u8;
-const FAIL: u8 = Phase::StepFailed as u8;
-const TERM: u8 = Phase::Terminated as u8;
-const ERR: u8 = Phase::Error as u8;
 const ANY_BUT_FATAL: u8 = INST | INIT | DONE | FAIL | TERM | ERR;
 const READABLE: u8 = INIT | DONE | FAIL | TERM | ERR;
 
-macro_rules! apis {
-    ($($name:ident: $mask:expr;)*) => {
-        /// Allowed states of every instance function (FMI 2.0 section 4.2.4).
-        #[allow(non_upper_case_globals)]
-        pub(crate) mod api {
-            use super::*;
-            $(pub(crate) const $name: Api = Api::new(stringify!($name), $mask);)*
-        }
-    };
-}
-
-apis! {
+fmi_export_common::api_table! {
+    /// Allowed states of every instance function (FMI 2.0 section 4.2.4).
     fmi2SetDebugLogging: ANY_BUT_FATAL;
     fmi2SetupExperiment: INST;
     fmi2EnterInitializationMode: INST;

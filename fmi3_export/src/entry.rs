@@ -11,11 +11,11 @@
 use std::path::{Path, PathBuf};
 use std::ptr;
 
-use fmu_model::call::contain_panic;
-use fmu_model::{Interface, LogCategory, Model};
+use fmu_model::call::{check_build_id, instantiate_model, model_interface};
+use fmu_model::{LogCategory, Model};
 
 use fmi_export_common::contain_unwind;
-use fmi_export_common::live::{free, into_pointer, LiveTag};
+use fmi_export_common::live::{into_pointer, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
 use fmi_export_common::text::{c_str, c_str_list};
 
@@ -25,7 +25,7 @@ use crate::instance::{
 };
 use crate::model_description::{instantiation_token, interface_with_time, time_value_reference};
 
-fmi_export_common::instance_entries!(instance: fmi3Instance, status: fmi3Status, error: fmi3Error, fatal: fmi3Fatal);
+fmi_export_common::instance_entries!(instance: fmi3Instance, status: fmi3Status, error: fmi3Error, fatal: fmi3Fatal, free: fmi3FreeInstance);
 
 /// Scalar variables only: one value per value reference.
 fn check_counts(n_vr: usize, n_values: usize) -> Result<(), Failure> {
@@ -163,22 +163,17 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
                 "{n_required_intermediate} required intermediate variables, but this FMU provides no intermediate update (providesIntermediateUpdate=false)"
             ));
         }
-        let (iface, time_vr) = match contain_panic(|| Ok(Interface::of::<M>())) {
-            Ok(Ok(model)) => match interface_with_time(&model) {
+        let (iface, time_vr) = match model_interface::<M>() {
+            Ok(model) => match interface_with_time(&model) {
                 Ok(iface) => (iface, time_value_reference(&model)),
                 Err(e) => return fail(format!("the model's variable table with `time` is invalid: {e}")),
             },
-            Ok(Err(e)) => return fail(format!("the model's variable table is invalid: {e}")),
-            Err(failure) => return fail(failure.message),
-        };
-        let Some(token) = (unsafe { c_str(token.cast()) }) else {
-            return fail("instantiationToken is NULL or not UTF-8".into());
+            Err(message) => return fail(message),
         };
         let own_token = instantiation_token(&iface);
-        if token != own_token {
-            return fail(format!(
-                "instantiationToken {token} does not match this binary's token {own_token} (modelDescription.xml and binary are from different builds)"
-            ));
+        let given = unsafe { c_str(token.cast()) };
+        if let Err(message) = check_build_id(given, &own_token, "instantiationToken", "token") {
+            return fail(message);
         }
         // FMI 3.0 passes the resources folder as a native path, not a URI.
         let resource_dir = match unsafe { c_str(resource_path.cast()) } {
@@ -195,9 +190,9 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
                 Some(dir) => format!("resourcePath {} is not a folder", dir.display()),
             });
         }
-        let model = match contain_panic(|| Ok(M::instantiate(resource_dir.as_deref())?)) {
+        let model = match instantiate_model::<M>(resource_dir.as_deref()) {
             Ok(m) => m,
-            Err(failure) => return fail(failure.message),
+            Err(message) => return fail(message),
         };
         let inst = Instance {
             tag: LiveTag::new::<M>(INSTANCE_MAGIC),
@@ -224,16 +219,6 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     contain_unwind(ptr::null_mut(), body)
 }
 
-/// fmi3FreeInstance: frees the instance; NULL and unknown pointers are ignored.
-pub unsafe fn fmi3FreeInstance<M: Model>(c: fmi3Instance) {
-    contain_unwind((), || {
-        // SAFETY: a live instance was allocated by `Box` in fmi3InstantiateCoSimulation.
-        if let Some(inst) = unsafe { instance::<M>(c) } {
-            unsafe { free(inst) };
-        }
-    });
-}
-
 /// fmi3EnterInitializationMode: stores tolerance, start and stop time.
 pub unsafe fn fmi3EnterInitializationMode<M: Model>(
     c: fmi3Instance,
@@ -248,19 +233,14 @@ pub unsafe fn fmi3EnterInitializationMode<M: Model>(
     })
 }
 
-/// fmi3ExitInitializationMode: the model validates its parameters.
-pub unsafe fn fmi3ExitInitializationMode<M: Model>(c: fmi3Instance) -> fmi3Status {
-    with::<M>(c, api::fmi3ExitInitializationMode, |inst| inst.exit_initialization())
-}
-
-/// fmi3Terminate.
-pub unsafe fn fmi3Terminate<M: Model>(c: fmi3Instance) -> fmi3Status {
-    with::<M>(c, api::fmi3Terminate, |inst| inst.terminate())
-}
-
-/// fmi3Reset: a fresh model, state Instantiated, logging settings kept.
-pub unsafe fn fmi3Reset<M: Model>(c: fmi3Instance) -> fmi3Status {
-    with::<M>(c, api::fmi3Reset, |inst| inst.reset())
+fmi_export_common::forward_entries! {
+    instance: fmi3Instance, status: fmi3Status;
+    /// fmi3ExitInitializationMode: the model validates its parameters.
+    fmi3ExitInitializationMode => exit_initialization;
+    /// fmi3Terminate.
+    fmi3Terminate => terminate;
+    /// fmi3Reset: a fresh model, state Instantiated, logging settings kept.
+    fmi3Reset => reset;
 }
 
 /// fmi3GetFloat64.
@@ -552,16 +532,8 @@ pub unsafe fn fmi3DoStep<M: Model>(
     })
 }
 
-macro_rules! unsupported {
-    ($($name:ident($($arg:ident: $t:ty),*) => $why:literal;)*) => {$(
-        #[doc = concat!(stringify!($name), ": fmi3Error, ", $why, ".")]
-        pub unsafe fn $name<M: Model>(c: fmi3Instance, $(_: $t),*) -> fmi3Status {
-            with::<M>(c, api::$name, |_| Err(error($why)))
-        }
-    )*};
-}
-
-unsupported! {
+fmi_export_common::refused_entries! {
+    instance: fmi3Instance, status: fmi3Status;
     fmi3EnterEventMode() => "this FMU has no event mode (hasEventMode=false)";
     fmi3GetNumberOfVariableDependencies(vr: fmi3ValueReference, n: *mut usize)
         => "variable dependencies are given only in modelDescription.xml (providesPerElementDependencies=false)";

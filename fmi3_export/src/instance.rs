@@ -16,59 +16,28 @@ use crate::ffi::*;
 /// Marks live instances (`"FMI3INST"`); cleared when the instance is freed.
 pub(crate) const INSTANCE_MAGIC: u64 = u64::from_be_bytes(*b"FMI3INST");
 
-/// States of the FMI 3.0 Co-Simulation state machine that this layer can reach: no event
-/// mode, no configuration mode, no intermediate update (none is offered), and fmi3Error leads
-/// to Terminated as the standard's state machine says.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Phase {
-    Instantiated = 1,
-    InitializationMode = 2,
-    StepMode = 4,
-    Terminated = 8,
-    Fatal = 16,
-}
-
-impl Phase {
-    pub(crate) const ALL: [Phase; 5] =
-        [Phase::Instantiated, Phase::InitializationMode, Phase::StepMode, Phase::Terminated, Phase::Fatal];
-
-    /// Name as in the FMI 3.0 state machine.
-    pub(crate) fn name(self) -> &'static str {
-        match self {
-            Phase::Instantiated => "Instantiated",
-            Phase::InitializationMode => "Initialization Mode",
-            Phase::StepMode => "Step Mode",
-            Phase::Terminated => "Terminated",
-            Phase::Fatal => "fatal error",
-        }
-    }
+fmi_export_common::state_machine! {
+    /// States of the FMI 3.0 Co-Simulation state machine that this layer can reach: no event
+    /// mode, no configuration mode, no intermediate update (none is offered), and fmi3Error leads
+    /// to Terminated as the standard's state machine says.
+    Instantiated = 1, "Instantiated", INST;
+    InitializationMode = 2, "Initialization Mode", INIT;
+    StepMode = 4, "Step Mode", STEP;
+    Terminated = 8, "Terminated", TERM;
+    Fatal = 16, "fatal error", FATAL;
 }
 
 /// An FMI function: its name and the states (bits of [`Phase`]) it may be called in.
 pub(crate) type Api = Function;
 
-const INST: u8 = Phase::Instantiated as u8;
-const INIT: u8 = Phase::InitializationMode as u8;
-const STEP: u8 = Phase::StepMode as u8;
-const TERM: u8 = Phase::Terminated as u8;
 const ANY_BUT_FATAL: u8 = INST | INIT | STEP | TERM;
 const READABLE: u8 = INIT | STEP | TERM;
 const WRITABLE: u8 = INST | INIT | STEP;
 
-macro_rules! apis {
-    ($($name:ident: $mask:expr;)*) => {
-        /// Allowed states of every instance function (FMI 3.0 section 4.2, Co-Simulation
-        /// without event mode). Functions this FMU does not offer are allowed in every live
-        /// state so that the importer hears why they are refused, not that the state is wrong.
-        #[allow(non_upper_case_globals)]
-        pub(crate) mod api {
-            use super::*;
-            $(pub(crate) const $name: Api = Api::new(stringify!($name), $mask);)*
-        }
-    };
-}
-
-apis! {
+fmi_export_common::api_table! {
+    /// Allowed states of every instance function (FMI 3.0 section 4.2, Co-Simulation
+    /// without event mode). Functions this FMU does not offer are allowed in every live
+    /// state so that the importer hears why they are refused, not that the state is wrong.
     fmi3SetDebugLogging: ANY_BUT_FATAL;
     fmi3EnterInitializationMode: INST;
     fmi3ExitInitializationMode: INIT;

@@ -167,3 +167,45 @@ macro_rules! instance_methods {
         }
     };
 }
+
+/// Declares a layer's state machine: `enum Phase` with one bit per state, its name in the
+/// standard (`name`), every state (`ALL`) and a `u8` constant of each state's bit for the
+/// function table ([`api_table!`]).
+#[macro_export]
+macro_rules! state_machine {
+    ($(#[$doc:meta])* $($state:ident = $bit:literal, $name:literal, $constant:ident;)*) => {
+        $(#[$doc])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub(crate) enum Phase {
+            $($state = $bit,)*
+        }
+
+        impl Phase {
+            /// Every state.
+            pub(crate) const ALL: [Phase; [$($bit),*].len()] = [$(Phase::$state),*];
+
+            /// Name as in the standard's state machine.
+            pub(crate) fn name(self) -> &'static str {
+                match self {
+                    $(Phase::$state => $name,)*
+                }
+            }
+        }
+
+        $(const $constant: u8 = Phase::$state as u8;)*
+    };
+}
+
+/// Declares a layer's function table: module `api` with one `Function` per FMI function and
+/// the states (bits of `Phase`) it may be called in.
+#[macro_export]
+macro_rules! api_table {
+    ($(#[$doc:meta])* $($name:ident: $mask:expr;)*) => {
+        $(#[$doc])*
+        #[allow(non_upper_case_globals)]
+        pub(crate) mod api {
+            use super::*;
+            $(pub(crate) const $name: Api = Api::new(stringify!($name), $mask);)*
+        }
+    };
+}

@@ -5,12 +5,23 @@
 //! machine, `call`/`fail`, the statuses) stays in each layer: the macros name the layer's
 //! `Instance`, `Api`, `api`, `CallResult` and `INSTANCE_MAGIC`, which must be in scope.
 
-/// Defines `instance(c)` (the live `Instance<M>` behind an instance pointer, or `None`) and
+/// Defines `instance(c)` (the live `Instance<M>` behind an instance pointer, or `None`),
 /// `with(c, api, body)` (runs `body` as function `api` on it; an invalid pointer gives
-/// `$error`, a panic outside the instance's own guard `$fatal`).
+/// `$error`, a panic outside the instance's own guard `$fatal`) and the FreeInstance function.
 #[macro_export]
 macro_rules! instance_entries {
-    (instance: $c_instance:ty, status: $status:ty, error: $error:expr, fatal: $fatal:expr $(,)?) => {
+    (instance: $c_instance:ty, status: $status:ty, error: $error:expr, fatal: $fatal:expr, free: $free:ident $(,)?) => {
+        #[doc = concat!(stringify!($free), ": frees the instance; NULL and unknown pointers are ignored.")]
+        pub unsafe fn $free<M: Model>(c: $c_instance) {
+            $crate::contain_unwind((), || {
+                // SAFETY: a live instance was allocated by `Box` in the instantiation function.
+                if let Some(inst) = unsafe { instance::<M>(c) } {
+                    unsafe { $crate::live::free(inst) };
+                }
+            });
+        }
+
+
         /// The instance behind `c`, if it is a live instance of model `M`.
         unsafe fn instance<'a, M: Model>(c: $c_instance) -> Option<&'a mut Instance<M>> {
             // SAFETY: the importer passes a pointer from the instantiation function (FMI contract).
@@ -108,4 +119,28 @@ macro_rules! state_entries {
             })
         }
     };
+}
+
+/// Defines functions of the instance alone, each forwarding to a method of the same call:
+/// `$name => $method` gives `$name(c)`, which runs `inst.$method()` inside `with`.
+#[macro_export]
+macro_rules! forward_entries {
+    (instance: $c_instance:ty, status: $status:ty; $($(#[$doc:meta])* $name:ident => $method:ident;)*) => {$(
+        $(#[$doc])*
+        pub unsafe fn $name<M: Model>(c: $c_instance) -> $status {
+            with::<M>(c, api::$name, |inst| inst.$method())
+        }
+    )*};
+}
+
+/// Defines functions this FMU does not offer: each refuses with its reason, as an error of
+/// function `$name` (after the state check, so that the importer hears the reason).
+#[macro_export]
+macro_rules! refused_entries {
+    (instance: $c_instance:ty, status: $status:ty; $($name:ident($($arg:ident: $t:ty),*) => $why:expr;)*) => {$(
+        #[doc = concat!(stringify!($name), ": refused, ", $why, ".")]
+        pub unsafe fn $name<M: Model>(c: $c_instance, $(_: $t),*) -> $status {
+            with::<M>(c, api::$name, |_| Err(fmu_model::call::error($why)))
+        }
+    )*};
 }

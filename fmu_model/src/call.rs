@@ -344,3 +344,33 @@ pub fn output_derivatives(
     }
     Ok(())
 }
+
+/// The model's interface for an instantiation function: the reason as text if its variable
+/// table is invalid or its code panics.
+pub fn model_interface<M: crate::Model>() -> Result<Interface, String> {
+    match contain_panic(|| Ok(Interface::of::<M>())) {
+        Ok(Ok(iface)) => Ok(iface),
+        Ok(Err(e)) => Err(format!("the model's variable table is invalid: {e}")),
+        Err(failure) => Err(failure.message),
+    }
+}
+
+/// Checks the build identity the importer passed as `argument` (FMI 2.0's fmuGUID, FMI 3.0's
+/// instantiationToken, NULL or not UTF-8 as `None`) against this binary's `own`, which
+/// messages call `what`.
+pub fn check_build_id(given: Option<&str>, own: &str, argument: &str, what: &str) -> Result<(), String> {
+    let Some(given) = given else {
+        return Err(format!("{argument} is NULL or not UTF-8"));
+    };
+    if given != own {
+        return Err(format!(
+            "{argument} {given} does not match this binary's {what} {own} (modelDescription.xml and binary are from different builds)"
+        ));
+    }
+    Ok(())
+}
+
+/// A new instance of the model, with its resources folder if any; a panic is a failure.
+pub fn instantiate_model<M: crate::Model>(resource_dir: Option<&std::path::Path>) -> Result<M, String> {
+    contain_panic(|| Ok(M::instantiate(resource_dir)?)).map_err(|failure| failure.message)
+}
