@@ -31,44 +31,32 @@ pub const fmi2True: fmi2Boolean = 1;
 /// `fmi2False`.
 pub const fmi2False: fmi2Boolean = 0;
 
-/// `fmi2Status` (a C enum; kept as an int so any value from C is sound).
-#[repr(transparent)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub struct fmi2Status(pub c_int);
-/// `fmi2OK`.
-pub const fmi2OK: fmi2Status = fmi2Status(0);
-/// `fmi2Warning`.
-pub const fmi2Warning: fmi2Status = fmi2Status(1);
-/// `fmi2Discard`.
-pub const fmi2Discard: fmi2Status = fmi2Status(2);
-/// `fmi2Error`.
-pub const fmi2Error: fmi2Status = fmi2Status(3);
-/// `fmi2Fatal`.
-pub const fmi2Fatal: fmi2Status = fmi2Status(4);
-/// `fmi2Pending`.
-pub const fmi2Pending: fmi2Status = fmi2Status(5);
+fmi_export_common::c_enum! {
+    /// `fmi2Status` (a C enum; kept as an int so any value from C is sound).
+    fmi2Status;
+    fmi2OK = 0,
+    fmi2Warning = 1,
+    fmi2Discard = 2,
+    fmi2Error = 3,
+    fmi2Fatal = 4,
+    fmi2Pending = 5,
+}
 
-/// `fmi2Type` (a C enum).
-#[repr(transparent)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct fmi2Type(pub c_int);
-/// `fmi2ModelExchange`.
-pub const fmi2ModelExchange: fmi2Type = fmi2Type(0);
-/// `fmi2CoSimulation`.
-pub const fmi2CoSimulation: fmi2Type = fmi2Type(1);
+fmi_export_common::c_enum! {
+    /// `fmi2Type` (a C enum).
+    fmi2Type;
+    fmi2ModelExchange = 0,
+    fmi2CoSimulation = 1,
+}
 
-/// `fmi2StatusKind` (a C enum).
-#[repr(transparent)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct fmi2StatusKind(pub c_int);
-/// `fmi2DoStepStatus`.
-pub const fmi2DoStepStatus: fmi2StatusKind = fmi2StatusKind(0);
-/// `fmi2PendingStatus`.
-pub const fmi2PendingStatus: fmi2StatusKind = fmi2StatusKind(1);
-/// `fmi2LastSuccessfulTime`.
-pub const fmi2LastSuccessfulTime: fmi2StatusKind = fmi2StatusKind(2);
-/// `fmi2Terminated`.
-pub const fmi2Terminated: fmi2StatusKind = fmi2StatusKind(3);
+fmi_export_common::c_enum! {
+    /// `fmi2StatusKind` (a C enum).
+    fmi2StatusKind;
+    fmi2DoStepStatus = 0,
+    fmi2PendingStatus = 1,
+    fmi2LastSuccessfulTime = 2,
+    fmi2Terminated = 3,
+}
 
 /// `fmi2CallbackLogger` (variadic; this layer always passes `"%s"` and one string).
 pub type fmi2CallbackLogger =
@@ -114,50 +102,25 @@ pub struct fmi2EventInfo {
     pub nextEventTime: fmi2Real,
 }
 
-/// Renders a Rust FFI type as the C type it stands for (structurally, e.g. `fmi2String` is
-/// `char const*`), so that a C compiler can compare the Rust signatures with the headers.
-pub trait CType {
-    /// The C spelling of the type.
-    fn c_type() -> String;
-}
-
-macro_rules! c_named {
-    ($($t:ty => $c:expr),* $(,)?) => {$(
-        impl CType for $t {
-            fn c_type() -> String {
-                $c.to_string()
-            }
-        }
-    )*};
-}
-
-c_named! {
-    () => "void",
-    c_void => "void",
-    f64 => "double",
-    c_int => "int",
-    c_uint => "unsigned int",
-    c_char => "char",
-    usize => "size_t",
-    fmi2Status => "fmi2Status",
-    fmi2Type => "fmi2Type",
-    fmi2StatusKind => "fmi2StatusKind",
-    fmi2CallbackFunctions => "fmi2CallbackFunctions",
-    fmi2EventInfo => "fmi2EventInfo",
-}
-
-impl<T: CType> CType for *const T {
-    fn c_type() -> String {
-        format!("{} const*", T::c_type())
+fmi_export_common::c_type_rendering! {
+    named {
+        () => "void",
+        c_void => "void",
+        f64 => "double",
+        c_int => "int",
+        c_uint => "unsigned int",
+        c_char => "char",
+        usize => "size_t",
+        fmi2Status => "fmi2Status",
+        fmi2Type => "fmi2Type",
+        fmi2StatusKind => "fmi2StatusKind",
+        fmi2CallbackFunctions => "fmi2CallbackFunctions",
+        fmi2EventInfo => "fmi2EventInfo",
     }
+    function_pointers { (A) (A, B) }
 }
 
-impl<T: CType> CType for *mut T {
-    fn c_type() -> String {
-        format!("{}*", T::c_type())
-    }
-}
-
+/// The logger: variadic, which only FMI 2.0 has.
 impl<A: CType, B: CType, C: CType, D: CType, E: CType> CType
     for Option<unsafe extern "C" fn(A, B, C, D, E, ...)>
 {
@@ -170,18 +133,6 @@ impl<A: CType, B: CType, C: CType, D: CType, E: CType> CType
             D::c_type(),
             E::c_type()
         )
-    }
-}
-
-impl<A: CType, R: CType> CType for Option<unsafe extern "C" fn(A) -> R> {
-    fn c_type() -> String {
-        format!("{} (*)({})", R::c_type(), A::c_type())
-    }
-}
-
-impl<A: CType, B: CType, R: CType> CType for Option<unsafe extern "C" fn(A, B) -> R> {
-    fn c_type() -> String {
-        format!("{} (*)({}, {})", R::c_type(), A::c_type(), B::c_type())
     }
 }
 

@@ -43,14 +43,6 @@ pub fn fmu_files(
 
 pub use fmu_model::fmu_files::PlatformLibrary;
 
-/// The files of an FMU for `iface` with a library for each of several platforms (each under
-/// `binaries/<folder>/<modelIdentifier><suffix>`, in the given order) and optionally a
-/// resources folder.
-pub fn fmu_files_for_platforms(
-    iface: &Interface,
-    libraries: &[PlatformLibrary],
-    resources: Option<&Path>,
-) -> io::Result<Vec<(String, Vec<u8>)>> {
-    let xml = model_description_xml(iface);
-    fmu_model::fmu_files::fmu_files(xml, &iface.info().model_identifier, libraries, resources)
-}
+fmu_model::fmu_files_for_platforms!(
+    "The files of an FMI 2.0 FMU for `iface` with a library for each of several platforms."
+);

@@ -3,7 +3,7 @@
 //! compile the table against the official headers.
 #![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
-use std::ffi::{c_char, c_int, c_void};
+use std::ffi::{c_char, c_void};
 
 /// `fmi3Instance`: the instance pointer.
 pub type fmi3Instance = *mut c_void;
@@ -55,38 +55,29 @@ pub const fmi3True: fmi3Boolean = true;
 /// `fmi3False`.
 pub const fmi3False: fmi3Boolean = false;
 
-/// `fmi3Status` (a C enum; kept as an int so any value from C is sound).
-#[repr(transparent)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub struct fmi3Status(pub c_int);
-/// `fmi3OK`.
-pub const fmi3OK: fmi3Status = fmi3Status(0);
-/// `fmi3Warning`.
-pub const fmi3Warning: fmi3Status = fmi3Status(1);
-/// `fmi3Discard`.
-pub const fmi3Discard: fmi3Status = fmi3Status(2);
-/// `fmi3Error`.
-pub const fmi3Error: fmi3Status = fmi3Status(3);
-/// `fmi3Fatal`.
-pub const fmi3Fatal: fmi3Status = fmi3Status(4);
+fmi_export_common::c_enum! {
+    /// `fmi3Status` (a C enum; kept as an int so any value from C is sound).
+    fmi3Status;
+    fmi3OK = 0,
+    fmi3Warning = 1,
+    fmi3Discard = 2,
+    fmi3Error = 3,
+    fmi3Fatal = 4,
+}
 
-/// `fmi3DependencyKind` (a C enum).
-#[repr(transparent)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct fmi3DependencyKind(pub c_int);
-/// `fmi3Independent`.
-pub const fmi3Independent: fmi3DependencyKind = fmi3DependencyKind(0);
-/// `fmi3Dependent`.
-pub const fmi3Dependent: fmi3DependencyKind = fmi3DependencyKind(5);
+fmi_export_common::c_enum! {
+    /// `fmi3DependencyKind` (a C enum).
+    fmi3DependencyKind;
+    fmi3Independent = 0,
+    fmi3Dependent = 5,
+}
 
-/// `fmi3IntervalQualifier` (a C enum).
-#[repr(transparent)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct fmi3IntervalQualifier(pub c_int);
-/// `fmi3IntervalNotYetKnown`.
-pub const fmi3IntervalNotYetKnown: fmi3IntervalQualifier = fmi3IntervalQualifier(0);
-/// `fmi3IntervalChanged`.
-pub const fmi3IntervalChanged: fmi3IntervalQualifier = fmi3IntervalQualifier(2);
+fmi_export_common::c_enum! {
+    /// `fmi3IntervalQualifier` (a C enum).
+    fmi3IntervalQualifier;
+    fmi3IntervalNotYetKnown = 0,
+    fmi3IntervalChanged = 2,
+}
 
 /// `fmi3LogMessageCallback` (not variadic in FMI 3.0: the message is one string).
 pub type fmi3LogMessageCallback =
@@ -109,72 +100,29 @@ pub type fmi3LockPreemptionCallback = unsafe extern "C" fn();
 /// `fmi3UnlockPreemptionCallback` (Scheduled Execution only).
 pub type fmi3UnlockPreemptionCallback = unsafe extern "C" fn();
 
-/// Renders a Rust FFI type as the C type it stands for (structurally, e.g. `fmi3String` is
-/// `char const*`), so that a C compiler can compare the Rust signatures with the headers.
-pub trait CType {
-    /// The C spelling of the type.
-    fn c_type() -> String;
-}
-
-macro_rules! c_named {
-    ($($t:ty => $c:expr),* $(,)?) => {$(
-        impl CType for $t {
-            fn c_type() -> String {
-                $c.to_string()
-            }
-        }
-    )*};
-}
-
-c_named! {
-    () => "void",
-    c_void => "void",
-    f32 => "float",
-    f64 => "double",
-    i8 => "int8_t",
-    u8 => "uint8_t",
-    i16 => "int16_t",
-    u16 => "uint16_t",
-    i32 => "int32_t",
-    u32 => "uint32_t",
-    i64 => "int64_t",
-    u64 => "uint64_t",
-    bool => "bool",
-    fmi3Char => "char",
-    usize => "size_t",
-    fmi3Status => "fmi3Status",
-    fmi3DependencyKind => "fmi3DependencyKind",
-    fmi3IntervalQualifier => "fmi3IntervalQualifier",
-}
-
-impl<T: CType> CType for *const T {
-    fn c_type() -> String {
-        format!("{} const*", T::c_type())
+fmi_export_common::c_type_rendering! {
+    named {
+        () => "void",
+        c_void => "void",
+        f32 => "float",
+        f64 => "double",
+        i8 => "int8_t",
+        u8 => "uint8_t",
+        i16 => "int16_t",
+        u16 => "uint16_t",
+        i32 => "int32_t",
+        u32 => "uint32_t",
+        i64 => "int64_t",
+        u64 => "uint64_t",
+        bool => "bool",
+        fmi3Char => "char",
+        usize => "size_t",
+        fmi3Status => "fmi3Status",
+        fmi3DependencyKind => "fmi3DependencyKind",
+        fmi3IntervalQualifier => "fmi3IntervalQualifier",
     }
+    function_pointers { () (A) (A, B, C, D) (A, B, C, D, E, F, G, H) }
 }
-
-impl<T: CType> CType for *mut T {
-    fn c_type() -> String {
-        format!("{}*", T::c_type())
-    }
-}
-
-macro_rules! c_function_pointer {
-    ($($arg:ident),*) => {
-        impl<R: CType, $($arg: CType),*> CType for Option<unsafe extern "C" fn($($arg),*) -> R> {
-            fn c_type() -> String {
-                let params: Vec<String> = vec![$($arg::c_type()),*];
-                let params = if params.is_empty() { "void".to_string() } else { params.join(", ") };
-                format!("{} (*)({params})", R::c_type())
-            }
-        }
-    };
-}
-
-c_function_pointer!();
-c_function_pointer!(A);
-c_function_pointer!(A, B, C, D);
-c_function_pointer!(A, B, C, D, E, F, G, H);
 
 /// The table of all 75 FMI 3.0 functions with their exact signatures (parameter names as in
 /// the headers, in the order of `fmi3Functions.h`). `__fmi3_functions!((path::to::callback)

@@ -7,6 +7,7 @@
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+pub mod c_types;
 pub mod call_path;
 pub mod entries;
 pub mod live;

@@ -56,3 +56,24 @@ fn add_dir(files: &mut Vec<(String, Vec<u8>)>, dir: &Path, prefix: &str) -> io::
     }
     Ok(())
 }
+
+/// Defines a layer's `fmu_files_for_platforms(iface, libraries, resources)`: [`fmu_files`]
+/// with the modelDescription.xml that the layer's `model_description_xml` (in scope) writes
+/// for `iface`. `$doc` says which interface the layer expects.
+#[macro_export]
+macro_rules! fmu_files_for_platforms {
+    ($doc:literal) => {
+        #[doc = $doc]
+        #[doc = ""]
+        #[doc = "Each library goes under `binaries/<folder>/<modelIdentifier><suffix>`, in the given order,"]
+        #[doc = "and the resources folder, if any, under `resources/`."]
+        pub fn fmu_files_for_platforms(
+            iface: &fmu_model::Interface,
+            libraries: &[fmu_model::fmu_files::PlatformLibrary],
+            resources: Option<&std::path::Path>,
+        ) -> std::io::Result<Vec<(String, Vec<u8>)>> {
+            let xml = model_description_xml(iface);
+            fmu_model::fmu_files::fmu_files(xml, &iface.info().model_identifier, libraries, resources)
+        }
+    };
+}
