@@ -16,7 +16,7 @@ use fmu_model::{LogCategory, Model};
 use fmi_export_common::contain_unwind;
 use fmi_export_common::live::{into_pointer, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
-use fmi_export_common::text::{c_str, c_str_list, c_text};
+use fmi_export_common::text::{c_str, c_text};
 
 use crate::ffi::*;
 use crate::instance::{
@@ -24,7 +24,9 @@ use crate::instance::{
 };
 use crate::uri::file_uri_to_path;
 
-fmi_export_common::instance_entries!(instance: fmi2Component, status: fmi2Status, error: fmi2Error, fatal: fmi2Fatal, free: fmi2FreeInstance);
+fmi_export_common::instance_entries! {
+    instance: fmi2Component, status: fmi2Status, error: fmi2Error, fatal: fmi2Fatal, free: fmi2FreeInstance,
+}
 
 /// fmi2GetTypesPlatform: `"default"`.
 pub fn fmi2GetTypesPlatform<M: Model>() -> fmi2String {
@@ -36,18 +38,8 @@ pub fn fmi2GetVersion<M: Model>() -> fmi2String {
     c"2.0".as_ptr()
 }
 
-/// fmi2SetDebugLogging: switches all (nCategories = 0) or the named categories.
-pub unsafe fn fmi2SetDebugLogging<M: Model>(
-    c: fmi2Component,
-    on: fmi2Boolean,
-    n: usize,
-    categories: *const fmi2String,
-) -> fmi2Status {
-    with::<M>(c, api::fmi2SetDebugLogging, |inst| {
-        // SAFETY: FMI contract; each entry is NULL or a C string.
-        let names = unsafe { c_str_list(categories.cast(), n, "categories") }?;
-        inst.set_debug_logging(on != fmi2False, &names)
-    })
+fmi_export_common::debug_logging_entry! {
+    instance: fmi2Component, status: fmi2Status, boolean: fmi2Boolean, string: fmi2String, name: fmi2SetDebugLogging,
 }
 
 /// fmi2Instantiate: checks type, GUID and arguments, then creates the model.
@@ -163,44 +155,22 @@ fmi_export_common::forward_entries! {
     fmi2Reset => reset;
 }
 
-macro_rules! getter {
-    ($(#[$doc:meta])* $name:ident, $t:ty, $method:ident) => {
-        $(#[$doc])*
-        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $t) -> fmi2Status {
-            with::<M>(c, api::$name, |inst| {
-                // SAFETY: FMI contract: `nvr` elements each.
-                let (vrs, out) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
-                inst.$method(vrs, out)
-            })
-        }
-    };
+fmi_export_common::value_entries! {
+    instance: fmi2Component, status: fmi2Status, value_reference: fmi2ValueReference,
+    labels: ("vr[]", "value[]"), values: uncounted;
+    /// fmi2GetReal.
+    get fmi2GetReal(fmi2Real as fmi2Real) => get_real;
+    /// fmi2GetInteger.
+    get fmi2GetInteger(fmi2Integer as fmi2Integer) => get_integer;
+    /// fmi2GetBoolean.
+    get fmi2GetBoolean(fmi2Boolean as fmi2Boolean) => get_boolean;
+    /// fmi2SetReal: checks causality rules and min/max first, then sets all.
+    set fmi2SetReal(fmi2Real as fmi2Real) => set_real;
+    /// fmi2SetInteger: checks causality rules and min/max first, then sets all.
+    set fmi2SetInteger(fmi2Integer as fmi2Integer) => set_integer;
+    /// fmi2SetBoolean: checks causality rules first, then sets all.
+    set fmi2SetBoolean(fmi2Boolean as fmi2Boolean) => set_boolean;
 }
-
-macro_rules! setter {
-    ($(#[$doc:meta])* $name:ident, $t:ty, $method:ident) => {
-        $(#[$doc])*
-        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $t) -> fmi2Status {
-            with::<M>(c, api::$name, |inst| {
-                // SAFETY: FMI contract: `nvr` elements each.
-                let (vrs, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
-                inst.$method(vrs, values)
-            })
-        }
-    };
-}
-
-getter!(/// fmi2GetReal.
-    fmi2GetReal, fmi2Real, get_real);
-getter!(/// fmi2GetInteger.
-    fmi2GetInteger, fmi2Integer, get_integer);
-getter!(/// fmi2GetBoolean.
-    fmi2GetBoolean, fmi2Boolean, get_boolean);
-setter!(/// fmi2SetReal: checks causality rules and min/max first, then sets all.
-    fmi2SetReal, fmi2Real, set_real);
-setter!(/// fmi2SetInteger: checks causality rules and min/max first, then sets all.
-    fmi2SetInteger, fmi2Integer, set_integer);
-setter!(/// fmi2SetBoolean: checks causality rules first, then sets all.
-    fmi2SetBoolean, fmi2Boolean, set_boolean);
 
 /// fmi2GetString: there are no String variables.
 pub unsafe fn fmi2GetString<M: Model>(

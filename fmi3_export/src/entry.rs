@@ -17,7 +17,7 @@ use fmu_model::{LogCategory, Model};
 use fmi_export_common::contain_unwind;
 use fmi_export_common::live::{into_pointer, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
-use fmi_export_common::text::{c_str, c_str_list};
+use fmi_export_common::text::c_str;
 
 use crate::ffi::*;
 use crate::instance::{
@@ -25,7 +25,9 @@ use crate::instance::{
 };
 use crate::model_description::{instantiation_token, interface_with_time, time_value_reference};
 
-fmi_export_common::instance_entries!(instance: fmi3Instance, status: fmi3Status, error: fmi3Error, fatal: fmi3Fatal, free: fmi3FreeInstance);
+fmi_export_common::instance_entries! {
+    instance: fmi3Instance, status: fmi3Status, error: fmi3Error, fatal: fmi3Fatal, free: fmi3FreeInstance,
+}
 
 /// Scalar variables only: one value per value reference.
 fn check_counts(n_vr: usize, n_values: usize) -> Result<(), Failure> {
@@ -42,18 +44,8 @@ pub fn fmi3GetVersion<M: Model>() -> fmi3String {
     c"3.0".as_ptr().cast()
 }
 
-/// fmi3SetDebugLogging: switches all (nCategories = 0) or the named categories.
-pub unsafe fn fmi3SetDebugLogging<M: Model>(
-    c: fmi3Instance,
-    on: fmi3Boolean,
-    n: usize,
-    categories: *const fmi3String,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SetDebugLogging, |inst| {
-        // SAFETY: FMI contract; each entry is NULL or a C string.
-        let names = unsafe { c_str_list(categories.cast(), n, "categories") }?;
-        inst.set_debug_logging(on, &names)
-    })
+fmi_export_common::debug_logging_entry! {
+    instance: fmi3Instance, status: fmi3Status, boolean: fmi3Boolean, string: fmi3String, name: fmi3SetDebugLogging,
 }
 
 /// Logs a refusal of an instantiation function through the callback it was given.
@@ -243,102 +235,22 @@ fmi_export_common::forward_entries! {
     fmi3Reset => reset;
 }
 
-/// fmi3GetFloat64.
-pub unsafe fn fmi3GetFloat64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3GetFloat64, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each.
-        let (vrs, out) = unsafe { (slice(vr, nvr, "valueReferences")?, slice_mut(values, nvr, "values")?) };
-        inst.get_real(vrs, out)
-    })
-}
-
-/// fmi3GetInt32.
-pub unsafe fn fmi3GetInt32<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3GetInt32, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each.
-        let (vrs, out) = unsafe { (slice(vr, nvr, "valueReferences")?, slice_mut(values, nvr, "values")?) };
-        inst.get_integer(vrs, out)
-    })
-}
-
-/// fmi3GetBoolean.
-pub unsafe fn fmi3GetBoolean<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3GetBoolean, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each; written as bytes 0/1, which are valid `bool`s.
-        let (vrs, out) =
-            unsafe { (slice(vr, nvr, "valueReferences")?, slice_mut(values.cast::<u8>(), nvr, "values")?) };
-        inst.get_boolean(vrs, out)
-    })
-}
-
-/// fmi3SetFloat64: checks causality rules and min/max first, then sets all.
-pub unsafe fn fmi3SetFloat64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SetFloat64, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each.
-        let (vrs, values) = unsafe { (slice(vr, nvr, "valueReferences")?, slice(values, nvr, "values")?) };
-        inst.set_real(vrs, values)
-    })
-}
-
-/// fmi3SetInt32: checks causality rules and min/max first, then sets all.
-pub unsafe fn fmi3SetInt32<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SetInt32, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each.
-        let (vrs, values) = unsafe { (slice(vr, nvr, "valueReferences")?, slice(values, nvr, "values")?) };
-        inst.set_integer(vrs, values)
-    })
-}
-
-/// fmi3SetBoolean: checks causality rules first, then sets all (any nonzero byte is true).
-pub unsafe fn fmi3SetBoolean<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SetBoolean, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each, read as bytes so that no byte is invalid.
-        let (vrs, values) =
-            unsafe { (slice(vr, nvr, "valueReferences")?, slice(values.cast::<u8>(), nvr, "values")?) };
-        inst.set_boolean(vrs, values)
-    })
+fmi_export_common::value_entries! {
+    instance: fmi3Instance, status: fmi3Status, value_reference: fmi3ValueReference,
+    labels: ("valueReferences", "values"), values: counted;
+    /// fmi3GetFloat64.
+    get fmi3GetFloat64(fmi3Float64 as fmi3Float64) => get_real;
+    /// fmi3GetInt32.
+    get fmi3GetInt32(fmi3Int32 as fmi3Int32) => get_integer;
+    /// fmi3GetBoolean: written as bytes 0/1, which are valid `bool`s.
+    get fmi3GetBoolean(fmi3Boolean as u8) => get_boolean;
+    /// fmi3SetFloat64: checks causality rules and min/max first, then sets all.
+    set fmi3SetFloat64(fmi3Float64 as fmi3Float64) => set_real;
+    /// fmi3SetInt32: checks causality rules and min/max first, then sets all.
+    set fmi3SetInt32(fmi3Int32 as fmi3Int32) => set_integer;
+    /// fmi3SetBoolean: checks causality rules first, then sets all (read as bytes: any
+    /// nonzero byte is true).
+    set fmi3SetBoolean(fmi3Boolean as u8) => set_boolean;
 }
 
 macro_rules! foreign_getters {

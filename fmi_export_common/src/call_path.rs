@@ -3,7 +3,8 @@
 //! `fail`) and the value accessors, with the layer's statuses and the states its own state
 //! machine moves to. The tables (which function in which state) stay in each layer.
 
-/// A C boolean as a layer passes it: FMI 2.0's `int` or FMI 3.0's `bool`, read as a byte.
+/// A C boolean as a layer passes it: FMI 2.0's `int`, FMI 3.0's `bool`, or a byte that C's
+/// `bool` is read as.
 pub trait CBoolean: Copy {
     /// The C value of `b`.
     fn from_bool(b: bool) -> Self;
@@ -17,6 +18,15 @@ impl CBoolean for std::ffi::c_int {
     }
     fn is_true(self) -> bool {
         self != 0
+    }
+}
+
+impl CBoolean for bool {
+    fn from_bool(b: bool) -> Self {
+        b
+    }
+    fn is_true(self) -> bool {
+        self
     }
 }
 

@@ -144,3 +144,92 @@ macro_rules! refused_entries {
         }
     )*};
 }
+
+/// Defines the typed Get and Set functions of the variables an FMU has: `get $name($t as $u)
+/// => $method` reads into the importer's array of `$t` (viewed as `$u`, e.g. C `bool` as bytes,
+/// so that no value from C is undefined behaviour) with `inst.$method(vrs, out)`, `set` the
+/// same the other way. With `values: counted` the functions take FMI 3.0's `nValues` after
+/// the array, which must equal the number of value references (every variable is a scalar);
+/// `labels` name the two arrays in messages.
+#[macro_export]
+macro_rules! value_entries {
+    (
+        instance: $c_instance:ty, status: $status:ty, value_reference: $vr_type:ty,
+        labels: ($vr_label:literal, $values_label:literal), values: $counted:ident;
+        $($(#[$doc:meta])* $direction:ident $name:ident($t:ty as $u:ty) => $method:ident;)*
+    ) => {$(
+        $crate::value_entries!(@$counted $direction $c_instance, $status, $vr_type, $vr_label, $values_label,
+            [$(#[$doc])*] $name, $t, $u, $method);
+    )*};
+    (@uncounted get $c:ty, $status:ty, $vrt:ty, $vl:literal, $xl:literal, [$(#[$doc:meta])*] $name:ident, $t:ty, $u:ty, $method:ident) => {
+        $(#[$doc])*
+        pub unsafe fn $name<M: Model>(c: $c, vr: *const $vrt, nvr: usize, value: *mut $t) -> $status {
+            with::<M>(c, api::$name, |inst| {
+                // SAFETY: FMI contract: `nvr` elements each.
+                let (vrs, out) = unsafe {
+                    ($crate::pointers::slice(vr, nvr, $vl)?, $crate::pointers::slice_mut(value.cast::<$u>(), nvr, $xl)?)
+                };
+                inst.$method(vrs, out)
+            })
+        }
+    };
+    (@uncounted set $c:ty, $status:ty, $vrt:ty, $vl:literal, $xl:literal, [$(#[$doc:meta])*] $name:ident, $t:ty, $u:ty, $method:ident) => {
+        $(#[$doc])*
+        pub unsafe fn $name<M: Model>(c: $c, vr: *const $vrt, nvr: usize, value: *const $t) -> $status {
+            with::<M>(c, api::$name, |inst| {
+                // SAFETY: FMI contract: `nvr` elements each.
+                let (vrs, values) = unsafe {
+                    ($crate::pointers::slice(vr, nvr, $vl)?, $crate::pointers::slice(value.cast::<$u>(), nvr, $xl)?)
+                };
+                inst.$method(vrs, values)
+            })
+        }
+    };
+    (@counted get $c:ty, $status:ty, $vrt:ty, $vl:literal, $xl:literal, [$(#[$doc:meta])*] $name:ident, $t:ty, $u:ty, $method:ident) => {
+        $(#[$doc])*
+        pub unsafe fn $name<M: Model>(c: $c, vr: *const $vrt, nvr: usize, values: *mut $t, n_values: usize) -> $status {
+            with::<M>(c, api::$name, |inst| {
+                check_counts(nvr, n_values)?;
+                // SAFETY: FMI contract: `nvr` elements each.
+                let (vrs, out) = unsafe {
+                    ($crate::pointers::slice(vr, nvr, $vl)?, $crate::pointers::slice_mut(values.cast::<$u>(), nvr, $xl)?)
+                };
+                inst.$method(vrs, out)
+            })
+        }
+    };
+    (@counted set $c:ty, $status:ty, $vrt:ty, $vl:literal, $xl:literal, [$(#[$doc:meta])*] $name:ident, $t:ty, $u:ty, $method:ident) => {
+        $(#[$doc])*
+        pub unsafe fn $name<M: Model>(c: $c, vr: *const $vrt, nvr: usize, values: *const $t, n_values: usize) -> $status {
+            with::<M>(c, api::$name, |inst| {
+                check_counts(nvr, n_values)?;
+                // SAFETY: FMI contract: `nvr` elements each.
+                let (vrs, values) = unsafe {
+                    ($crate::pointers::slice(vr, nvr, $vl)?, $crate::pointers::slice(values.cast::<$u>(), nvr, $xl)?)
+                };
+                inst.$method(vrs, values)
+            })
+        }
+    };
+}
+
+/// Defines SetDebugLogging under the layer's name: all categories (`nCategories` = 0) or the
+/// named ones switched on or off.
+#[macro_export]
+macro_rules! debug_logging_entry {
+    (instance: $c_instance:ty, status: $status:ty, boolean: $boolean:ty, string: $string:ty, name: $name:ident $(,)?) => {
+        #[doc = concat!(stringify!($name), ": switches all (nCategories = 0) or the named categories.")]
+        pub unsafe fn $name<M: Model>(
+            c: $c_instance,
+            on: $boolean,
+            n: usize,
+            categories: *const $string,
+        ) -> $status {
+            with::<M>(c, api::$name, |inst| {
+                // SAFETY: FMI contract; each entry is NULL or a C string.
+                let names = unsafe { $crate::text::c_str_list(categories.cast(), n, "categories") }?;
+                inst.set_debug_logging($crate::call_path::CBoolean::is_true(on), &names)
+            })
+        }
+    };
+}
