@@ -456,22 +456,24 @@ fn a_discarded_step_leaves_the_fmu_at_its_start_and_a_smaller_retry_succeeds() {
     }
 }
 
-/// fmi3InstantiateCoSimulation of the bridge with `logging_on` and this log, nothing else set.
+/// fmi3InstantiateCoSimulation with `logging_on` and this log (`None`: a NULL string),
+/// nothing else set.
 fn instantiate_raw(
     f: &Functions,
-    name: &std::ffi::CStr,
+    name: Option<&std::ffi::CStr>,
     resources: Option<&std::ffi::CStr>,
     logging_on: bool,
     log: &fmi_test_harness::fmi3::Log,
-    token: &str,
+    token: Option<&str>,
 ) -> fmi3Instance {
-    let token = std::ffi::CString::new(token).unwrap();
+    let token = token.map(|t| std::ffi::CString::new(t).unwrap());
+    let text = |s: Option<&std::ffi::CStr>| s.map_or(ptr::null(), |s| s.as_ptr().cast());
     // SAFETY: valid strings (or NULL) alive across the call; the log outlives the instance.
     unsafe {
         (f.fmi3InstantiateCoSimulation)(
-            name.as_ptr().cast(),
-            token.as_ptr().cast(),
-            resources.map_or(ptr::null(), |r| r.as_ptr().cast()),
+            text(name),
+            text(token.as_deref()),
+            text(resources),
             false,
             logging_on,
             false,
@@ -490,9 +492,9 @@ fn with_logging_off_the_log_message_callback_is_never_called() {
     let f: &Functions = bridge();
     let log = fmi_test_harness::fmi3::Log::default();
     // A refused instantiation (another token) logs nothing either.
-    let refused = instantiate_raw(f, c"quiet", None, false, &log, "{not the token}");
+    let refused = instantiate_raw(f, Some(c"quiet"), None, false, &log, Some("{not the token}"));
     assert!(refused.is_null());
-    let c = instantiate_raw(f, c"quiet", None, false, &log, &token());
+    let c = instantiate_raw(f, Some(c"quiet"), None, false, &log, Some(&token()));
     assert!(!c.is_null());
     let (mut x, unknown) = (0.0, 999_999u32);
     // SAFETY: `c` is live; one value reference, one value.
@@ -523,7 +525,7 @@ fn ground_motion_without_its_resources_is_not_instantiated() {
         std::ffi::CString::new(format!("{}/", unpacked3("GroundMotion").join("no-such").display())).unwrap();
     for (what, resources) in [("NULL", None), ("empty", Some(c"")), ("missing", Some(missing.as_c_str()))] {
         let log = fmi_test_harness::fmi3::Log::default();
-        let c = instantiate_raw(f, c"ground", resources, true, &log, &token);
+        let c = instantiate_raw(f, Some(c"ground"), resources, true, &log, Some(&token));
         assert!(c.is_null(), "{what}: instantiated");
         assert!(
             log.records().iter().any(|r| r.status == fmi3Error.0 && r.message.contains("resourcePath")),
@@ -557,14 +559,8 @@ fn a_literal_hash_in_a_log_message_is_written_twice() {
     // A resource path with # in GroundMotion's refusal.
     let odd = std::ffi::CString::new("/no/such/x#1#/resources/").unwrap();
     let log = fmi_test_harness::fmi3::Log::default();
-    let c = instantiate_raw(
-        ground(),
-        c"ground",
-        Some(&odd),
-        true,
-        &log,
-        &fmi3_export::instantiation_token(&ground_interface()),
-    );
+    let token = fmi3_export::instantiation_token(&ground_interface());
+    let c = instantiate_raw(ground(), Some(c"ground"), Some(&odd), true, &log, Some(&token));
     assert!(c.is_null());
     let records = log.records();
     assert!(records.iter().any(|r| r.message.contains("x##1##")), "{records:?}");

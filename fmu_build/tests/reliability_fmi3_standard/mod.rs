@@ -328,49 +328,13 @@ fn a_state_continues_in_a_new_instance_without_other_calls() {
 fn a_refused_instantiation_says_why() {
     let f: &Functions = bridge();
     let log = fmi_test_harness::fmi3::Log::default();
-    let token = std::ffi::CString::new(token()).unwrap();
-    // SAFETY: NULL token, otherwise valid arguments.
-    let c = unsafe {
-        (f.fmi3InstantiateCoSimulation)(
-            c"null token".as_ptr().cast(),
-            ptr::null(),
-            ptr::null(),
-            false,
-            true,
-            false,
-            false,
-            ptr::null(),
-            0,
-            log.environment(),
-            fmi_test_harness::fmi3::Log::callback(),
-            None,
-        )
-    };
-    assert!(c.is_null());
+    assert!(instantiate_raw(f, Some(c"null token"), None, true, &log, None).is_null());
     assert!(log
         .records()
         .iter()
         .any(|r| r.status == fmi3Error.0 && r.message.contains("instantiationToken")));
-    // NULL instance name.
     let log = fmi_test_harness::fmi3::Log::default();
-    // SAFETY: as above with a NULL name.
-    let c = unsafe {
-        (f.fmi3InstantiateCoSimulation)(
-            ptr::null(),
-            token.as_ptr().cast(),
-            ptr::null(),
-            false,
-            true,
-            false,
-            false,
-            ptr::null(),
-            0,
-            log.environment(),
-            fmi_test_harness::fmi3::Log::callback(),
-            None,
-        )
-    };
-    assert!(c.is_null());
+    assert!(instantiate_raw(f, None, None, true, &log, Some(&token())).is_null());
     assert!(log.records().iter().any(|r| r.message.contains("instanceName")), "{:?}", log.records());
 }
 
