@@ -10,16 +10,13 @@
 
 use std::ptr;
 
-use fmu_model::call::contain_panic;
-use fmu_model::{Interface, LogCategory, Model};
+use fmu_model::call::{check_build_id, instantiate_model, model_interface};
+use fmu_model::{LogCategory, Model};
 
 use fmi_export_common::contain_unwind;
-use fmi_export_common::live::{free, into_pointer, live, LiveTag};
+use fmi_export_common::live::{into_pointer, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
-use fmi_export_common::state_copy::{
-    deserialize_state, free_state_copy, get_state, serialize_state, serialized_size, set_state,
-};
-use fmi_export_common::text::{c_str, c_str_list, c_text};
+use fmi_export_common::text::{c_str, c_text};
 
 use crate::ffi::*;
 use crate::instance::{
@@ -27,26 +24,8 @@ use crate::instance::{
 };
 use crate::uri::file_uri_to_path;
 
-/// The instance behind `c`, if it is a live instance of model `M`.
-unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
-    // SAFETY: the importer passes a pointer from the instantiation function (FMI contract).
-    unsafe { live(c, LiveTag::new::<M>(INSTANCE_MAGIC)) }
-}
-
-/// Runs `body` on the instance `c` as function `api`; an invalid `c` gives fmi2Error.
-fn with<M: Model>(
-    c: fmi2Component,
-    api: Api,
-    body: impl FnOnce(&mut Instance<M>) -> CallResult,
-) -> fmi2Status {
-    // The instance-level call catches model panics; this outer guard covers the rest.
-    contain_unwind(fmi2Fatal, || {
-        // SAFETY: see `instance`.
-        match unsafe { instance::<M>(c) } {
-            Some(inst) => inst.call(api, body),
-            None => fmi2Error,
-        }
-    })
+fmi_export_common::instance_entries! {
+    instance: fmi2Component, status: fmi2Status, error: fmi2Error, fatal: fmi2Fatal, free: fmi2FreeInstance,
 }
 
 /// fmi2GetTypesPlatform: `"default"`.
@@ -59,18 +38,8 @@ pub fn fmi2GetVersion<M: Model>() -> fmi2String {
     c"2.0".as_ptr()
 }
 
-/// fmi2SetDebugLogging: switches all (nCategories = 0) or the named categories.
-pub unsafe fn fmi2SetDebugLogging<M: Model>(
-    c: fmi2Component,
-    on: fmi2Boolean,
-    n: usize,
-    categories: *const fmi2String,
-) -> fmi2Status {
-    with::<M>(c, api::fmi2SetDebugLogging, |inst| {
-        // SAFETY: FMI contract; each entry is NULL or a C string.
-        let names = unsafe { c_str_list(categories.cast(), n, "categories") }?;
-        inst.set_debug_logging(on != fmi2False, &names)
-    })
+fmi_export_common::debug_logging_entry! {
+    instance: fmi2Component, status: fmi2Status, boolean: fmi2Boolean, string: fmi2String, name: fmi2SetDebugLogging,
 }
 
 /// fmi2Instantiate: checks type, GUID and arguments, then creates the model.
@@ -109,19 +78,13 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 fmu_type.0
             ));
         }
-        let iface = match contain_panic(|| Ok(Interface::of::<M>())) {
-            Ok(Ok(iface)) => iface,
-            Ok(Err(e)) => return fail(format!("the model's variable table is invalid: {e}")),
-            Err(failure) => return fail(failure.message),
-        };
-        let Some(guid) = (unsafe { c_str(guid) }) else {
-            return fail("fmuGUID is NULL or not UTF-8".into());
+        let iface = match model_interface::<M>() {
+            Ok(iface) => iface,
+            Err(message) => return fail(message),
         };
         let own_guid = crate::model_description::guid(&iface);
-        if guid != own_guid {
-            return fail(format!(
-                "fmuGUID {guid} does not match this binary's GUID {own_guid} (modelDescription.xml and binary are from different builds)"
-            ));
+        if let Err(message) = check_build_id(unsafe { c_str(guid) }, &own_guid, "fmuGUID", "GUID") {
+            return fail(message);
         }
         let resource_dir = match unsafe { c_str(resource_location) } {
             None => None,
@@ -138,9 +101,9 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 path
             }
         };
-        let model = match contain_panic(|| Ok(M::instantiate(resource_dir.as_deref())?)) {
+        let model = match instantiate_model::<M>(resource_dir.as_deref()) {
             Ok(m) => m,
-            Err(failure) => return fail(failure.message),
+            Err(message) => return fail(message),
         };
         let inst = Instance {
             tag: LiveTag::new::<M>(INSTANCE_MAGIC),
@@ -164,16 +127,6 @@ pub unsafe fn fmi2Instantiate<M: Model>(
     contain_unwind(ptr::null_mut(), body)
 }
 
-/// fmi2FreeInstance: frees the instance; NULL and unknown pointers are ignored.
-pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
-    contain_unwind((), || {
-        // SAFETY: a live instance was allocated by `Box` in fmi2Instantiate.
-        if let Some(inst) = unsafe { instance::<M>(c) } {
-            unsafe { free(inst) };
-        }
-    });
-}
-
 /// fmi2SetupExperiment: stores tolerance, start and stop time.
 pub unsafe fn fmi2SetupExperiment<M: Model>(
     c: fmi2Component,
@@ -190,64 +143,34 @@ pub unsafe fn fmi2SetupExperiment<M: Model>(
     })
 }
 
-/// fmi2EnterInitializationMode.
-pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, api::fmi2EnterInitializationMode, |inst| inst.enter_initialization())
+fmi_export_common::forward_entries! {
+    instance: fmi2Component, status: fmi2Status;
+    /// fmi2EnterInitializationMode.
+    fmi2EnterInitializationMode => enter_initialization;
+    /// fmi2ExitInitializationMode: the model validates its parameters.
+    fmi2ExitInitializationMode => exit_initialization;
+    /// fmi2Terminate.
+    fmi2Terminate => terminate;
+    /// fmi2Reset: a fresh model, state instantiated, logging settings kept.
+    fmi2Reset => reset;
 }
 
-/// fmi2ExitInitializationMode: the model validates its parameters.
-pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, api::fmi2ExitInitializationMode, |inst| inst.exit_initialization())
+fmi_export_common::value_entries! {
+    instance: fmi2Component, status: fmi2Status, value_reference: fmi2ValueReference,
+    labels: ("vr[]", "value[]"), values: uncounted;
+    /// fmi2GetReal.
+    get fmi2GetReal(fmi2Real as fmi2Real) => get_real;
+    /// fmi2GetInteger.
+    get fmi2GetInteger(fmi2Integer as fmi2Integer) => get_integer;
+    /// fmi2GetBoolean.
+    get fmi2GetBoolean(fmi2Boolean as fmi2Boolean) => get_boolean;
+    /// fmi2SetReal: checks causality rules and min/max first, then sets all.
+    set fmi2SetReal(fmi2Real as fmi2Real) => set_real;
+    /// fmi2SetInteger: checks causality rules and min/max first, then sets all.
+    set fmi2SetInteger(fmi2Integer as fmi2Integer) => set_integer;
+    /// fmi2SetBoolean: checks causality rules first, then sets all.
+    set fmi2SetBoolean(fmi2Boolean as fmi2Boolean) => set_boolean;
 }
-
-/// fmi2Terminate.
-pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, api::fmi2Terminate, |inst| inst.terminate())
-}
-
-/// fmi2Reset: a fresh model, state instantiated, logging settings kept.
-pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, api::fmi2Reset, |inst| inst.reset())
-}
-
-macro_rules! getter {
-    ($(#[$doc:meta])* $name:ident, $t:ty, $method:ident) => {
-        $(#[$doc])*
-        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $t) -> fmi2Status {
-            with::<M>(c, api::$name, |inst| {
-                // SAFETY: FMI contract: `nvr` elements each.
-                let (vrs, out) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
-                inst.$method(vrs, out)
-            })
-        }
-    };
-}
-
-macro_rules! setter {
-    ($(#[$doc:meta])* $name:ident, $t:ty, $method:ident) => {
-        $(#[$doc])*
-        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $t) -> fmi2Status {
-            with::<M>(c, api::$name, |inst| {
-                // SAFETY: FMI contract: `nvr` elements each.
-                let (vrs, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
-                inst.$method(vrs, values)
-            })
-        }
-    };
-}
-
-getter!(/// fmi2GetReal.
-    fmi2GetReal, fmi2Real, get_real);
-getter!(/// fmi2GetInteger.
-    fmi2GetInteger, fmi2Integer, get_integer);
-getter!(/// fmi2GetBoolean.
-    fmi2GetBoolean, fmi2Boolean, get_boolean);
-setter!(/// fmi2SetReal: checks causality rules and min/max first, then sets all.
-    fmi2SetReal, fmi2Real, set_real);
-setter!(/// fmi2SetInteger: checks causality rules and min/max first, then sets all.
-    fmi2SetInteger, fmi2Integer, set_integer);
-setter!(/// fmi2SetBoolean: checks causality rules first, then sets all.
-    fmi2SetBoolean, fmi2Boolean, set_boolean);
 
 /// fmi2GetString: there are no String variables.
 pub unsafe fn fmi2GetString<M: Model>(
@@ -279,72 +202,10 @@ pub unsafe fn fmi2SetString<M: Model>(
     })
 }
 
-/// fmi2GetFMUstate: a copy of model and layer state (new, or overwriting `*state`).
-pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, api::fmi2GetFMUstate, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { get_state(inst, state) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2SetFMUstate: restores model and layer state from a copy.
-pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, api::fmi2SetFMUstate, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { set_state(inst, state) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2FreeFMUstate: frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.
-pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, api::fmi2FreeFMUstate, |_inst| {
-        // SAFETY: FMI contract.
-        unsafe { free_state_copy::<Instance<M>>(state) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2SerializedFMUstateSize.
-pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    with::<M>(c, api::fmi2SerializedFMUstateSize, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { serialized_size(inst, state, size) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2SerializeFMUstate: `size` must equal fmi2SerializedFMUstateSize.
-pub unsafe fn fmi2SerializeFMUstate<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    buffer: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    with::<M>(c, api::fmi2SerializeFMUstate, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { serialize_state(inst, state, buffer.cast(), size) }?;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2DeSerializeFMUstate: refuses bytes from another model, build or format, and corrupt bytes.
-pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
-    c: fmi2Component,
-    buffer: *const fmi2Byte,
-    size: usize,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    with::<M>(c, api::fmi2DeSerializeFMUstate, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { deserialize_state(inst, buffer.cast(), size, state) }?;
-        Ok(fmi2OK)
-    })
+fmi_export_common::state_entries! {
+    instance: fmi2Component, state: fmi2FMUstate, byte: fmi2Byte, status: fmi2Status, ok: fmi2OK,
+    get: fmi2GetFMUstate, set: fmi2SetFMUstate, free: fmi2FreeFMUstate,
+    size: fmi2SerializedFMUstateSize, serialize: fmi2SerializeFMUstate, deserialize: fmi2DeSerializeFMUstate,
 }
 
 /// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=false).
@@ -489,26 +350,16 @@ pub unsafe fn fmi2GetStringStatus<M: Model>(
     status_call::<M, _>(c, api::fmi2GetStringStatus, s, value, |_| None)
 }
 
-macro_rules! model_exchange {
-    ($($name:ident($($arg:ident: $t:ty),*);)*) => {$(
-        /// Model Exchange function: fmi2Error (this FMU is Co-Simulation only).
-        pub unsafe fn $name<M: Model>(c: fmi2Component, $(_: $t),*) -> fmi2Status {
-            with::<M>(c, api::$name, |_| {
-                Err(error("Model Exchange is not supported: this FMU implements Co-Simulation only"))
-            })
-        }
-    )*};
-}
-
-model_exchange! {
-    fmi2EnterEventMode();
-    fmi2NewDiscreteStates(info: *mut fmi2EventInfo);
-    fmi2EnterContinuousTimeMode();
-    fmi2CompletedIntegratorStep(no_set: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean);
-    fmi2SetTime(time: fmi2Real);
-    fmi2SetContinuousStates(x: *const fmi2Real, nx: usize);
-    fmi2GetDerivatives(dx: *mut fmi2Real, nx: usize);
-    fmi2GetEventIndicators(z: *mut fmi2Real, nz: usize);
-    fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize);
-    fmi2GetNominalsOfContinuousStates(x: *mut fmi2Real, nx: usize);
+fmi_export_common::refused_entries! {
+    instance: fmi2Component, status: fmi2Status;
+    fmi2EnterEventMode() => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2NewDiscreteStates(info: *mut fmi2EventInfo) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2EnterContinuousTimeMode() => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2CompletedIntegratorStep(no_set: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2SetTime(time: fmi2Real) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2SetContinuousStates(x: *const fmi2Real, nx: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2GetDerivatives(dx: *mut fmi2Real, nx: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2GetEventIndicators(z: *mut fmi2Real, nz: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
+    fmi2GetNominalsOfContinuousStates(x: *mut fmi2Real, nx: usize) => "Model Exchange is not supported: this FMU implements Co-Simulation only";
 }

@@ -5,83 +5,40 @@ use std::ffi::{c_char, CString};
 use std::path::PathBuf;
 
 use fmu_model::call::{
-    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, get_all,
-    output_derivatives, set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
+    checked_experiment, checked_step_end, discarded_at, Function, LogSwitches, SettingPhase,
 };
 use fmu_model::{
     Causality, Experiment, Interface, LogCategory, Model, StepError, VarType, Variability, Variable,
 };
 
 use fmi_export_common::live::{LiveTag, Tagged};
-use fmi_export_common::text::c_text;
+use fmi_export_common::text::{c_message, c_text};
 
 use crate::ffi::*;
 
 /// Marks live instances (`"FMI2INST"`); cleared when the instance is freed.
 pub(crate) const INSTANCE_MAGIC: u64 = u64::from_be_bytes(*b"FMI2INST");
 
-/// States of the FMI 2.0 Co-Simulation state machine that this layer can reach
-/// (no asynchronous doStep, so never stepInProgress or stepCanceled).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Phase {
-    Instantiated = 1,
-    InitializationMode = 2,
-    StepComplete = 4,
-    StepFailed = 8,
-    Terminated = 16,
-    Error = 32,
-    Fatal = 64,
-}
-
-impl Phase {
-    pub(crate) const ALL: [Phase; 7] = [
-        Phase::Instantiated,
-        Phase::InitializationMode,
-        Phase::StepComplete,
-        Phase::StepFailed,
-        Phase::Terminated,
-        Phase::Error,
-        Phase::Fatal,
-    ];
-
-    /// Name as in the FMI 2.0 state machine.
-    pub(crate) fn name(self) -> &'static str {
-        match self {
-            Phase::Instantiated => "instantiated",
-            Phase::InitializationMode => "initializationMode",
-            Phase::StepComplete => "stepComplete",
-            Phase::StepFailed => "stepFailed",
-            Phase::Terminated => "terminated",
-            Phase::Error => "error",
-            Phase::Fatal => "fatal",
-        }
-    }
+fmi_export_common::state_machine! {
+    /// States of the FMI 2.0 Co-Simulation state machine that this layer can reach
+    /// (no asynchronous doStep, so never stepInProgress or stepCanceled).
+    Instantiated = 1, "instantiated", INST;
+    InitializationMode = 2, "initializationMode", INIT;
+    StepComplete = 4, "stepComplete", DONE;
+    StepFailed = 8, "stepFailed", FAIL;
+    Terminated = 16, "terminated", TERM;
+    Error = 32, "error", ERR;
+    Fatal = 64, "fatal", FATAL;
 }
 
 /// An FMI function: its name and the states (bits of [`Phase`]) it may be called in.
 pub(crate) type Api = Function;
 
-const INST: u8 = Phase::Instantiated as u8;
-const INIT: u8 = Phase::InitializationMode as u8;
-const DONE: u8 = Phase::StepComplete as u8;
-const FAIL: u8 = Phase::StepFailed as u8;
-const TERM: u8 = Phase::Terminated as u8;
-const ERR: u8 = Phase::Error as u8;
 const ANY_BUT_FATAL: u8 = INST | INIT | DONE | FAIL | TERM | ERR;
 const READABLE: u8 = INIT | DONE | FAIL | TERM | ERR;
 
-macro_rules! apis {
-    ($($name:ident: $mask:expr;)*) => {
-        /// Allowed states of every instance function (FMI 2.0 section 4.2.4).
-        #[allow(non_upper_case_globals)]
-        pub(crate) mod api {
-            use super::*;
-            $(pub(crate) const $name: Api = Api::new(stringify!($name), $mask);)*
-        }
-    };
-}
-
-apis! {
+fmi_export_common::api_table! {
+    /// Allowed states of every instance function (FMI 2.0 section 4.2.4).
     fmi2SetDebugLogging: ANY_BUT_FATAL;
     fmi2SetupExperiment: INST;
     fmi2EnterInitializationMode: INST;
@@ -162,7 +119,7 @@ impl Logger {
             return;
         };
         let category = c_text(category.name());
-        let message = c_text(message);
+        let message = c_message(message);
         // SAFETY: the importer supplied this logger in fmi2Instantiate; every string is a
         // valid NUL-terminated C string that outlives the call, and the format is "%s".
         unsafe {
@@ -248,82 +205,15 @@ impl<M: Model> Instance<M> {
         self.logger.log(self.name.as_ptr(), category, status, message);
     }
 
-    /// Runs `body` as function `api`: checks the state, catches panics, logs failures and
-    /// moves to the error (or fatal) state on fmi2Error (fmi2Fatal).
-    pub(crate) fn call(&mut self, api: Api, body: impl FnOnce(&mut Self) -> CallResult) -> fmi2Status {
-        if self.logger.enabled(LogCategory::Calls) {
-            self.log(
-                LogCategory::Calls,
-                fmi2OK,
-                &format!("{} (state {})", api.name, self.layer.phase.name()),
-            );
-        }
-        let phase = self.layer.phase;
-        let states = Phase::ALL.map(|p| (p as u8, p.name()));
-        let result =
-            api.check_state((phase as u8, phase.name()), &states).and_then(|()| contain_panic(|| body(self)));
-        match result {
-            Ok(status) => status,
-            Err(failure) => self.fail(api, failure),
-        }
+    fmi_export_common::instance_methods! {
+        status: fmi2Status, ok: fmi2OK, error: fmi2Error, fatal: fmi2Fatal,
+        error_state: Phase::Error, fatal_state: Phase::Fatal, stepping_state: Phase::StepComplete,
+        boolean: fmi2Boolean,
     }
 
-    fn fail(&mut self, api: Api, failure: Failure) -> fmi2Status {
-        let (category, status) = if failure.fatal || self.layer.phase == Phase::Fatal {
-            self.layer.phase = Phase::Fatal;
-            (LogCategory::Fatal, fmi2Fatal)
-        } else {
-            self.layer.phase = Phase::Error;
-            (LogCategory::Error, fmi2Error)
-        };
-        self.log(category, status, &format!("{}: {}", api.name, failure.message));
-        status
-    }
-
-    /// The variable `vr`, which must have base type `t`.
-    fn variable(&self, vr: u32, t: VarType) -> Result<&Variable, Failure> {
-        typed_variable(&self.iface, vr, t, var_type_name)
-    }
-
-    /// Checks that `vr` may be set to `value` now (type, causality rules, bounds).
-    fn check_set(&self, vr: u32, t: VarType, value: Option<f64>) -> Result<(), Failure> {
-        let phase = self.layer.phase;
-        let v = self.variable(vr, t)?;
-        check_set(v, settable(v, phase.setting_phase()), phase.name(), value)
-    }
-
-    pub(crate) fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
-        get_all(&self.iface, var_type_name, VarType::Real, vrs, out, |vr| self.model.get_real(vr))?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        get_all(&self.iface, var_type_name, VarType::Integer, vrs, out, |vr| self.model.get_integer(vr))?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [fmi2Boolean]) -> CallResult {
-        let read = |vr| Ok(if self.model.get_boolean(vr)? { fmi2True } else { fmi2False });
-        get_all(&self.iface, var_type_name, VarType::Boolean, vrs, out, read)?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Real, Some(x));
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_real(vr, x))?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Integer, Some(f64::from(x)));
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_integer(vr, x))?;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[fmi2Boolean]) -> CallResult {
-        let check = |inst: &Self, vr, _| inst.check_set(vr, VarType::Boolean, None);
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_boolean(vr, x != fmi2False))?;
-        Ok(fmi2OK)
+    /// FMI 2.0 has no variable the layer answers itself.
+    fn layer_variable(&self, _vr: u32) -> Option<f64> {
+        None
     }
 
     /// There are no String variables: any value reference is an error.
@@ -343,11 +233,6 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> CallResult {
-        self.logger.switches.switch(on, categories)?;
-        Ok(fmi2OK)
-    }
-
     pub(crate) fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -364,24 +249,6 @@ impl<M: Model> Instance<M> {
         let experiment = self.layer.experiment;
         self.model.enter_initialization(&experiment)?;
         self.layer.phase = Phase::InitializationMode;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn exit_initialization(&mut self) -> CallResult {
-        self.model.exit_initialization()?;
-        self.layer.phase = Phase::StepComplete;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn terminate(&mut self) -> CallResult {
-        self.model.terminate()?;
-        self.layer.phase = Phase::Terminated;
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn reset(&mut self) -> CallResult {
-        self.model = M::instantiate(self.resource_dir.as_deref())?;
-        self.layer = LayerState::initial();
         Ok(fmi2OK)
     }
 
@@ -458,12 +325,6 @@ impl<M: Model> Instance<M> {
         for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
             self.model.set_real_input_derivative(*vr, *order as u32, *x)?;
         }
-        Ok(fmi2OK)
-    }
-
-    pub(crate) fn get_output_derivatives(&self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
-        let read = |vr, order| self.model.get_real_output_derivative(vr, order);
-        output_derivatives(&self.iface, var_type_name, vrs, orders, out, read)?;
         Ok(fmi2OK)
     }
 

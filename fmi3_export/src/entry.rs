@@ -8,19 +8,16 @@
 //! magic header), wrong call sequences and panics are reported as errors, never UB or unwinding.
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::ptr;
 
-use fmu_model::call::contain_panic;
-use fmu_model::{Interface, LogCategory, Model};
+use fmu_model::call::{check_build_id, instantiate_model, model_interface};
+use fmu_model::{LogCategory, Model};
 
 use fmi_export_common::contain_unwind;
-use fmi_export_common::live::{free, into_pointer, live, LiveTag};
+use fmi_export_common::live::{into_pointer, LiveTag};
 use fmi_export_common::pointers::{out, slice, slice_mut};
-use fmi_export_common::state_copy::{
-    deserialize_state, free_state_copy, get_state, serialize_state, serialized_size, set_state,
-};
-use fmi_export_common::text::{c_str, c_str_list};
+use fmi_export_common::text::c_str;
 
 use crate::ffi::*;
 use crate::instance::{
@@ -28,26 +25,8 @@ use crate::instance::{
 };
 use crate::model_description::{instantiation_token, interface_with_time, time_value_reference};
 
-/// The instance behind `c`, if it is a live instance of model `M`.
-unsafe fn instance<'a, M: Model>(c: fmi3Instance) -> Option<&'a mut Instance<M>> {
-    // SAFETY: the importer passes a pointer from the instantiation function (FMI contract).
-    unsafe { live(c, LiveTag::new::<M>(INSTANCE_MAGIC)) }
-}
-
-/// Runs `body` on the instance `c` as function `api`; an invalid `c` gives fmi3Error.
-fn with<M: Model>(
-    c: fmi3Instance,
-    api: Api,
-    body: impl FnOnce(&mut Instance<M>) -> CallResult,
-) -> fmi3Status {
-    // The instance-level call catches model panics; this outer guard covers the rest.
-    contain_unwind(fmi3Fatal, || {
-        // SAFETY: see `instance`.
-        match unsafe { instance::<M>(c) } {
-            Some(inst) => inst.call(api, body),
-            None => fmi3Error,
-        }
-    })
+fmi_export_common::instance_entries! {
+    instance: fmi3Instance, status: fmi3Status, error: fmi3Error, fatal: fmi3Fatal, free: fmi3FreeInstance,
 }
 
 /// Scalar variables only: one value per value reference.
@@ -65,28 +44,19 @@ pub fn fmi3GetVersion<M: Model>() -> fmi3String {
     c"3.0".as_ptr().cast()
 }
 
-/// fmi3SetDebugLogging: switches all (nCategories = 0) or the named categories.
-pub unsafe fn fmi3SetDebugLogging<M: Model>(
-    c: fmi3Instance,
-    on: fmi3Boolean,
-    n: usize,
-    categories: *const fmi3String,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SetDebugLogging, |inst| {
-        // SAFETY: FMI contract; each entry is NULL or a C string.
-        let names = unsafe { c_str_list(categories.cast(), n, "categories") }?;
-        inst.set_debug_logging(on, &names)
-    })
+fmi_export_common::debug_logging_entry! {
+    instance: fmi3Instance, status: fmi3Status, boolean: fmi3Boolean, string: fmi3String, name: fmi3SetDebugLogging,
 }
 
 /// Logs a refusal of an instantiation function through the callback it was given.
 fn refuse_instantiation(
     callback: Option<fmi3LogMessageCallback>,
     environment: fmi3InstanceEnvironment,
+    logging_on: bool,
     function: &str,
     message: &str,
 ) -> fmi3Instance {
-    Logger::new(callback, environment, false).log(
+    Logger::new(callback, environment, logging_on).log(
         LogCategory::Error,
         fmi3Error,
         &format!("{function}: {message}"),
@@ -100,7 +70,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
     _token: fmi3String,
     _resource_path: fmi3String,
     _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
+    logging_on: fmi3Boolean,
     environment: fmi3InstanceEnvironment,
     log_message: Option<fmi3LogMessageCallback>,
 ) -> fmi3Instance {
@@ -108,6 +78,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
         refuse_instantiation(
             log_message,
             environment,
+            logging_on,
             "fmi3InstantiateModelExchange",
             "Model Exchange is not supported: this FMU implements Co-Simulation only",
         )
@@ -120,7 +91,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
     _token: fmi3String,
     _resource_path: fmi3String,
     _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
+    logging_on: fmi3Boolean,
     environment: fmi3InstanceEnvironment,
     log_message: Option<fmi3LogMessageCallback>,
     _clock_update: Option<fmi3ClockUpdateCallback>,
@@ -131,6 +102,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
         refuse_instantiation(
             log_message,
             environment,
+            logging_on,
             "fmi3InstantiateScheduledExecution",
             "Scheduled Execution is not supported: this FMU implements Co-Simulation only",
         )
@@ -162,8 +134,12 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
         };
         // SAFETY: FMI contract for every pointer argument.
         let name = unsafe { c_str(instance_name.cast()) }.unwrap_or("");
-        if name.is_empty() {
-            return fail("instanceName must be a non-empty UTF-8 string".into());
+        // FMI 3.0 section 2.3.1: "must have at least one character that is not a white space".
+        if name.trim().is_empty() {
+            return fail(format!(
+                "instanceName \"{}\" must be a UTF-8 string with a character that is not white space",
+                name.escape_default()
+            ));
         }
         if event_mode_used {
             return fail("eventModeUsed = true, but this FMU has no event mode (hasEventMode=false)".into());
@@ -179,31 +155,36 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
                 "{n_required_intermediate} required intermediate variables, but this FMU provides no intermediate update (providesIntermediateUpdate=false)"
             ));
         }
-        let (iface, time_vr) = match contain_panic(|| Ok(Interface::of::<M>())) {
-            Ok(Ok(model)) => match interface_with_time(&model) {
+        let (iface, time_vr) = match model_interface::<M>() {
+            Ok(model) => match interface_with_time(&model) {
                 Ok(iface) => (iface, time_value_reference(&model)),
                 Err(e) => return fail(format!("the model's variable table with `time` is invalid: {e}")),
             },
-            Ok(Err(e)) => return fail(format!("the model's variable table is invalid: {e}")),
-            Err(failure) => return fail(failure.message),
-        };
-        let Some(token) = (unsafe { c_str(token.cast()) }) else {
-            return fail("instantiationToken is NULL or not UTF-8".into());
+            Err(message) => return fail(message),
         };
         let own_token = instantiation_token(&iface);
-        if token != own_token {
-            return fail(format!(
-                "instantiationToken {token} does not match this binary's token {own_token} (modelDescription.xml and binary are from different builds)"
-            ));
+        let given = unsafe { c_str(token.cast()) };
+        if let Err(message) = check_build_id(given, &own_token, "instantiationToken", "token") {
+            return fail(message);
         }
         // FMI 3.0 passes the resources folder as a native path, not a URI.
         let resource_dir = match unsafe { c_str(resource_path.cast()) } {
             Some(path) if !path.is_empty() => Some(PathBuf::from(path)),
             _ => None,
         };
-        let model = match contain_panic(|| Ok(M::instantiate(resource_dir.as_deref())?)) {
+        // FMI 3.0 section 2.3.1: an FMU that cannot work without its resources returns NULL.
+        if M::needs_resources() && !resource_dir.as_deref().is_some_and(Path::is_dir) {
+            return fail(match &resource_dir {
+                None => format!(
+                    "resourcePath is NULL or empty, but {} needs the files of its resources folder",
+                    M::info().model_identifier
+                ),
+                Some(dir) => format!("resourcePath {} is not a folder", dir.display()),
+            });
+        }
+        let model = match instantiate_model::<M>(resource_dir.as_deref()) {
             Ok(m) => m,
-            Err(failure) => return fail(failure.message),
+            Err(message) => return fail(message),
         };
         let inst = Instance {
             tag: LiveTag::new::<M>(INSTANCE_MAGIC),
@@ -230,16 +211,6 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     contain_unwind(ptr::null_mut(), body)
 }
 
-/// fmi3FreeInstance: frees the instance; NULL and unknown pointers are ignored.
-pub unsafe fn fmi3FreeInstance<M: Model>(c: fmi3Instance) {
-    contain_unwind((), || {
-        // SAFETY: a live instance was allocated by `Box` in fmi3InstantiateCoSimulation.
-        if let Some(inst) = unsafe { instance::<M>(c) } {
-            unsafe { free(inst) };
-        }
-    });
-}
-
 /// fmi3EnterInitializationMode: stores tolerance, start and stop time.
 pub unsafe fn fmi3EnterInitializationMode<M: Model>(
     c: fmi3Instance,
@@ -254,117 +225,32 @@ pub unsafe fn fmi3EnterInitializationMode<M: Model>(
     })
 }
 
-/// fmi3ExitInitializationMode: the model validates its parameters.
-pub unsafe fn fmi3ExitInitializationMode<M: Model>(c: fmi3Instance) -> fmi3Status {
-    with::<M>(c, api::fmi3ExitInitializationMode, |inst| inst.exit_initialization())
+fmi_export_common::forward_entries! {
+    instance: fmi3Instance, status: fmi3Status;
+    /// fmi3ExitInitializationMode: the model validates its parameters.
+    fmi3ExitInitializationMode => exit_initialization;
+    /// fmi3Terminate.
+    fmi3Terminate => terminate;
+    /// fmi3Reset: a fresh model, state Instantiated, logging settings kept.
+    fmi3Reset => reset;
 }
 
-/// fmi3Terminate.
-pub unsafe fn fmi3Terminate<M: Model>(c: fmi3Instance) -> fmi3Status {
-    with::<M>(c, api::fmi3Terminate, |inst| inst.terminate())
-}
-
-/// fmi3Reset: a fresh model, state Instantiated, logging settings kept.
-pub unsafe fn fmi3Reset<M: Model>(c: fmi3Instance) -> fmi3Status {
-    with::<M>(c, api::fmi3Reset, |inst| inst.reset())
-}
-
-/// fmi3GetFloat64.
-pub unsafe fn fmi3GetFloat64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3GetFloat64, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each.
-        let (vrs, out) = unsafe { (slice(vr, nvr, "valueReferences")?, slice_mut(values, nvr, "values")?) };
-        inst.get_float64(vrs, out)
-    })
-}
-
-/// fmi3GetInt32.
-pub unsafe fn fmi3GetInt32<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3GetInt32, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each.
-        let (vrs, out) = unsafe { (slice(vr, nvr, "valueReferences")?, slice_mut(values, nvr, "values")?) };
-        inst.get_int32(vrs, out)
-    })
-}
-
-/// fmi3GetBoolean.
-pub unsafe fn fmi3GetBoolean<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3GetBoolean, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each; written as bytes 0/1, which are valid `bool`s.
-        let (vrs, out) =
-            unsafe { (slice(vr, nvr, "valueReferences")?, slice_mut(values.cast::<u8>(), nvr, "values")?) };
-        inst.get_boolean(vrs, out)
-    })
-}
-
-/// fmi3SetFloat64: checks causality rules and min/max first, then sets all.
-pub unsafe fn fmi3SetFloat64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SetFloat64, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each.
-        let (vrs, values) = unsafe { (slice(vr, nvr, "valueReferences")?, slice(values, nvr, "values")?) };
-        inst.set_float64(vrs, values)
-    })
-}
-
-/// fmi3SetInt32: checks causality rules and min/max first, then sets all.
-pub unsafe fn fmi3SetInt32<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SetInt32, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each.
-        let (vrs, values) = unsafe { (slice(vr, nvr, "valueReferences")?, slice(values, nvr, "values")?) };
-        inst.set_int32(vrs, values)
-    })
-}
-
-/// fmi3SetBoolean: checks causality rules first, then sets all (any nonzero byte is true).
-pub unsafe fn fmi3SetBoolean<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SetBoolean, |inst| {
-        check_counts(nvr, n_values)?;
-        // SAFETY: FMI contract: `nvr` elements each, read as bytes so that no byte is invalid.
-        let (vrs, values) =
-            unsafe { (slice(vr, nvr, "valueReferences")?, slice(values.cast::<u8>(), nvr, "values")?) };
-        inst.set_boolean(vrs, values)
-    })
+fmi_export_common::value_entries! {
+    instance: fmi3Instance, status: fmi3Status, value_reference: fmi3ValueReference,
+    labels: ("valueReferences", "values"), values: counted;
+    /// fmi3GetFloat64.
+    get fmi3GetFloat64(fmi3Float64 as fmi3Float64) => get_real;
+    /// fmi3GetInt32.
+    get fmi3GetInt32(fmi3Int32 as fmi3Int32) => get_integer;
+    /// fmi3GetBoolean: written as bytes 0/1, which are valid `bool`s.
+    get fmi3GetBoolean(fmi3Boolean as u8) => get_boolean;
+    /// fmi3SetFloat64: checks causality rules and min/max first, then sets all.
+    set fmi3SetFloat64(fmi3Float64 as fmi3Float64) => set_real;
+    /// fmi3SetInt32: checks causality rules and min/max first, then sets all.
+    set fmi3SetInt32(fmi3Int32 as fmi3Int32) => set_integer;
+    /// fmi3SetBoolean: checks causality rules first, then sets all (read as bytes: any
+    /// nonzero byte is true).
+    set fmi3SetBoolean(fmi3Boolean as u8) => set_boolean;
 }
 
 macro_rules! foreign_getters {
@@ -497,72 +383,10 @@ pub unsafe fn fmi3SetClock<M: Model>(
     })
 }
 
-/// fmi3GetFMUState: a copy of model and layer state (new, or overwriting `*state`).
-pub unsafe fn fmi3GetFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with::<M>(c, api::fmi3GetFMUState, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { get_state(inst, state) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3SetFMUState: restores model and layer state from a copy.
-pub unsafe fn fmi3SetFMUState<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    with::<M>(c, api::fmi3SetFMUState, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { set_state(inst, state) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3FreeFMUState: frees a copy and sets `*state` to NULL; `*state == NULL` is a no-op.
-pub unsafe fn fmi3FreeFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with::<M>(c, api::fmi3FreeFMUState, |_inst| {
-        // SAFETY: FMI contract.
-        unsafe { free_state_copy::<Instance<M>>(state) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3SerializedFMUStateSize.
-pub unsafe fn fmi3SerializedFMUStateSize<M: Model>(
-    c: fmi3Instance,
-    state: fmi3FMUState,
-    size: *mut usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SerializedFMUStateSize, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { serialized_size(inst, state, size) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3SerializeFMUState: `size` must equal fmi3SerializedFMUStateSize.
-pub unsafe fn fmi3SerializeFMUState<M: Model>(
-    c: fmi3Instance,
-    state: fmi3FMUState,
-    buffer: *mut fmi3Byte,
-    size: usize,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3SerializeFMUState, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { serialize_state(inst, state, buffer.cast(), size) }?;
-        Ok(fmi3OK)
-    })
-}
-
-/// fmi3DeserializeFMUState: refuses bytes from another model, build or format, and corrupt bytes.
-pub unsafe fn fmi3DeserializeFMUState<M: Model>(
-    c: fmi3Instance,
-    buffer: *const fmi3Byte,
-    size: usize,
-    state: *mut fmi3FMUState,
-) -> fmi3Status {
-    with::<M>(c, api::fmi3DeserializeFMUState, |inst| {
-        // SAFETY: FMI contract.
-        unsafe { deserialize_state(inst, buffer.cast(), size, state) }?;
-        Ok(fmi3OK)
-    })
+fmi_export_common::state_entries! {
+    instance: fmi3Instance, state: fmi3FMUState, byte: fmi3Byte, status: fmi3Status, ok: fmi3OK,
+    get: fmi3GetFMUState, set: fmi3SetFMUState, free: fmi3FreeFMUState,
+    size: fmi3SerializedFMUStateSize, serialize: fmi3SerializeFMUState, deserialize: fmi3DeserializeFMUState,
 }
 
 /// fmi3GetOutputDerivatives: up to maxOutputDerivativeOrder.
@@ -620,16 +444,8 @@ pub unsafe fn fmi3DoStep<M: Model>(
     })
 }
 
-macro_rules! unsupported {
-    ($($name:ident($($arg:ident: $t:ty),*) => $why:literal;)*) => {$(
-        #[doc = concat!(stringify!($name), ": fmi3Error, ", $why, ".")]
-        pub unsafe fn $name<M: Model>(c: fmi3Instance, $(_: $t),*) -> fmi3Status {
-            with::<M>(c, api::$name, |_| Err(error($why)))
-        }
-    )*};
-}
-
-unsupported! {
+fmi_export_common::refused_entries! {
+    instance: fmi3Instance, status: fmi3Status;
     fmi3EnterEventMode() => "this FMU has no event mode (hasEventMode=false)";
     fmi3GetNumberOfVariableDependencies(vr: fmi3ValueReference, n: *mut usize)
         => "variable dependencies are given only in modelDescription.xml (providesPerElementDependencies=false)";

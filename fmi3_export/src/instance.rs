@@ -4,72 +4,40 @@
 use std::path::PathBuf;
 
 use fmu_model::call::{
-    check_set, checked_experiment, checked_step_end, contain_panic, discarded_at, get_all,
-    output_derivatives, set_all, settable, typed_variable, Function, LogSwitches, SettingPhase,
+    checked_experiment, checked_step_end, discarded_at, Function, LogSwitches, SettingPhase,
 };
 use fmu_model::{Experiment, Interface, LogCategory, Model, StepError, VarType, Variable};
 
 use fmi_export_common::live::{LiveTag, Tagged};
-use fmi_export_common::text::c_text;
+use fmi_export_common::text::{c_message, c_text};
 
 use crate::ffi::*;
 
 /// Marks live instances (`"FMI3INST"`); cleared when the instance is freed.
 pub(crate) const INSTANCE_MAGIC: u64 = u64::from_be_bytes(*b"FMI3INST");
 
-/// States of the FMI 3.0 Co-Simulation state machine that this layer can reach: no event
-/// mode, no configuration mode, no intermediate update (none is offered), and fmi3Error leads
-/// to Terminated as the standard's state machine says.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Phase {
-    Instantiated = 1,
-    InitializationMode = 2,
-    StepMode = 4,
-    Terminated = 8,
-    Fatal = 16,
-}
-
-impl Phase {
-    pub(crate) const ALL: [Phase; 5] =
-        [Phase::Instantiated, Phase::InitializationMode, Phase::StepMode, Phase::Terminated, Phase::Fatal];
-
-    /// Name as in the FMI 3.0 state machine.
-    pub(crate) fn name(self) -> &'static str {
-        match self {
-            Phase::Instantiated => "Instantiated",
-            Phase::InitializationMode => "Initialization Mode",
-            Phase::StepMode => "Step Mode",
-            Phase::Terminated => "Terminated",
-            Phase::Fatal => "fatal error",
-        }
-    }
+fmi_export_common::state_machine! {
+    /// States of the FMI 3.0 Co-Simulation state machine that this layer can reach: no event
+    /// mode, no configuration mode, no intermediate update (none is offered), and fmi3Error leads
+    /// to Terminated as the standard's state machine says.
+    Instantiated = 1, "Instantiated", INST;
+    InitializationMode = 2, "Initialization Mode", INIT;
+    StepMode = 4, "Step Mode", STEP;
+    Terminated = 8, "Terminated", TERM;
+    Fatal = 16, "fatal error", FATAL;
 }
 
 /// An FMI function: its name and the states (bits of [`Phase`]) it may be called in.
 pub(crate) type Api = Function;
 
-const INST: u8 = Phase::Instantiated as u8;
-const INIT: u8 = Phase::InitializationMode as u8;
-const STEP: u8 = Phase::StepMode as u8;
-const TERM: u8 = Phase::Terminated as u8;
 const ANY_BUT_FATAL: u8 = INST | INIT | STEP | TERM;
 const READABLE: u8 = INIT | STEP | TERM;
 const WRITABLE: u8 = INST | INIT | STEP;
 
-macro_rules! apis {
-    ($($name:ident: $mask:expr;)*) => {
-        /// Allowed states of every instance function (FMI 3.0 section 4.2, Co-Simulation
-        /// without event mode). Functions this FMU does not offer are allowed in every live
-        /// state so that the importer hears why they are refused, not that the state is wrong.
-        #[allow(non_upper_case_globals)]
-        pub(crate) mod api {
-            use super::*;
-            $(pub(crate) const $name: Api = Api::new(stringify!($name), $mask);)*
-        }
-    };
-}
-
-apis! {
+fmi_export_common::api_table! {
+    /// Allowed states of every instance function (FMI 3.0 section 4.2, Co-Simulation
+    /// without event mode). Functions this FMU does not offer are allowed in every live
+    /// state so that the importer hears why they are refused, not that the state is wrong.
     fmi3SetDebugLogging: ANY_BUT_FATAL;
     fmi3EnterInitializationMode: INST;
     fmi3ExitInitializationMode: INIT;
@@ -155,13 +123,16 @@ pub(crate) struct Logger {
 }
 
 impl Logger {
-    /// With `logging_on` every category is on; otherwise only errors and fatal errors.
+    /// With `logging_on` every category is on, otherwise every one is off: FMI 3.0 section
+    /// 2.3.1, "If loggingOn = fmi3False, then any logging is disabled and the logMessage
+    /// callback function must not be called by the FMU" (fmi3SetDebugLogging can turn
+    /// categories on later).
     pub(crate) fn new(
         callback: Option<fmi3LogMessageCallback>,
         environment: fmi3InstanceEnvironment,
         logging_on: bool,
     ) -> Self {
-        Self { callback, environment, switches: LogSwitches::new(logging_on) }
+        Self { callback, environment, switches: LogSwitches::uniform(logging_on) }
     }
 
     pub(crate) fn enabled(&self, category: LogCategory) -> bool {
@@ -174,7 +145,7 @@ impl Logger {
             return;
         };
         let category = c_text(category.name());
-        let message = c_text(message);
+        let message = c_message(message);
         // SAFETY: the importer supplied this callback in fmi3InstantiateCoSimulation; both
         // strings are valid NUL-terminated C strings that outlive the call.
         unsafe { callback(self.environment, status, category.as_ptr().cast(), message.as_ptr().cast()) };
@@ -259,41 +230,15 @@ impl<M: Model> Instance<M> {
         self.logger.log(category, status, message);
     }
 
-    /// Runs `body` as function `api`: checks the state, catches panics, logs failures and
-    /// moves to Terminated (or the fatal state) on fmi3Error (fmi3Fatal).
-    pub(crate) fn call(&mut self, api: Api, body: impl FnOnce(&mut Self) -> CallResult) -> fmi3Status {
-        if self.logger.enabled(LogCategory::Calls) {
-            self.log(
-                LogCategory::Calls,
-                fmi3OK,
-                &format!("{} (state {})", api.name, self.layer.phase.name()),
-            );
-        }
-        let phase = self.layer.phase;
-        let states = Phase::ALL.map(|p| (p as u8, p.name()));
-        let result =
-            api.check_state((phase as u8, phase.name()), &states).and_then(|()| contain_panic(|| body(self)));
-        match result {
-            Ok(status) => status,
-            Err(failure) => self.fail(api, failure),
-        }
+    fmi_export_common::instance_methods! {
+        status: fmi3Status, ok: fmi3OK, error: fmi3Error, fatal: fmi3Fatal,
+        error_state: Phase::Terminated, fatal_state: Phase::Fatal, stepping_state: Phase::StepMode,
+        boolean: u8,
     }
 
-    fn fail(&mut self, api: Api, failure: Failure) -> fmi3Status {
-        let (category, status) = if failure.fatal || self.layer.phase == Phase::Fatal {
-            self.layer.phase = Phase::Fatal;
-            (LogCategory::Fatal, fmi3Fatal)
-        } else {
-            self.layer.phase = Phase::Terminated;
-            (LogCategory::Error, fmi3Error)
-        };
-        self.log(category, status, &format!("{}: {}", api.name, failure.message));
-        status
-    }
-
-    /// The variable `vr`, which must have base type `t`.
-    pub(crate) fn variable(&self, vr: u32, t: VarType) -> Result<&Variable, Failure> {
-        typed_variable(&self.iface, vr, t, var_type_name)
+    /// `time` is the layer's clock, not a model variable: it advances only by fmi3DoStep.
+    fn layer_variable(&self, vr: u32) -> Option<f64> {
+        (vr == self.time_vr).then_some(self.layer.time)
     }
 
     /// A value reference used with a type this FMU has no variables of (Float32, Int8, String, ...).
@@ -313,56 +258,6 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Checks that `vr` may be set to `value` now (type, causality rules, bounds).
-    fn check_set(&self, vr: u32, t: VarType, value: Option<f64>) -> Result<(), Failure> {
-        let phase = self.layer.phase;
-        let v = self.variable(vr, t)?;
-        // `time` is the layer's: it advances only by fmi3DoStep.
-        let allowed = vr != self.time_vr && settable(v, phase.setting_phase());
-        check_set(v, allowed, phase.name(), value)
-    }
-
-    pub(crate) fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
-        // `time` is the layer's clock, not a model variable.
-        let read = |vr| if vr == self.time_vr { Ok(self.layer.time) } else { self.model.get_real(vr) };
-        get_all(&self.iface, var_type_name, VarType::Real, vrs, out, read)?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn get_int32(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        get_all(&self.iface, var_type_name, VarType::Integer, vrs, out, |vr| self.model.get_integer(vr))?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [u8]) -> CallResult {
-        let read = |vr| Ok(u8::from(self.model.get_boolean(vr)?));
-        get_all(&self.iface, var_type_name, VarType::Boolean, vrs, out, read)?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Real, Some(x));
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_real(vr, x))?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        let check = |inst: &Self, vr, x| inst.check_set(vr, VarType::Integer, Some(f64::from(x)));
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_integer(vr, x))?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[u8]) -> CallResult {
-        let check = |inst: &Self, vr, _| inst.check_set(vr, VarType::Boolean, None);
-        set_all(self, vrs, values, check, |inst, vr, x| inst.model.set_boolean(vr, x != 0))?;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> CallResult {
-        self.logger.switches.switch(on, categories)?;
-        Ok(fmi3OK)
-    }
-
     /// fmi3EnterInitializationMode: the experiment (FMI 3.0 has no fmi3SetupExperiment).
     pub(crate) fn enter_initialization(
         &mut self,
@@ -378,26 +273,12 @@ impl<M: Model> Instance<M> {
         Ok(fmi3OK)
     }
 
-    pub(crate) fn exit_initialization(&mut self) -> CallResult {
-        self.model.exit_initialization()?;
-        self.layer.phase = Phase::StepMode;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn terminate(&mut self) -> CallResult {
-        self.model.terminate()?;
-        self.layer.phase = Phase::Terminated;
-        Ok(fmi3OK)
-    }
-
-    pub(crate) fn reset(&mut self) -> CallResult {
-        self.model = M::instantiate(self.resource_dir.as_deref())?;
-        self.layer = LayerState::initial();
-        Ok(fmi3OK)
-    }
-
-    /// fmi3DoStep: the same checks and clock as the FMI 2.0 layer; a discarded step leaves the
-    /// instance in Step Mode at the last successful time, from where the importer may go on.
+    /// fmi3DoStep: the same checks and clock as the FMI 2.0 layer. A step the model discards
+    /// partway is undone: FMI 3.0 section 4.2.1, fmi3Discard means "the FMU is in the same state
+    /// as before the call", so model (`Model::checkpoint`) and layer go back to the step's
+    /// start and lastSuccessfulTime is that start; the importer may retry with a smaller step.
+    /// (earlyReturn "must not be used to signal that the requested step was not completed due
+    /// to an error", so a failed step never returns early.)
     pub(crate) fn do_step(&mut self, t: f64, h: f64, outcome: &mut StepOutcome) -> CallResult {
         outcome.last_successful_time = self.layer.time;
         if self.logger.enabled(LogCategory::Calls) {
@@ -413,8 +294,10 @@ impl<M: Model> Instance<M> {
                 self.layer.time
             )));
         }
+        let layer_before = self.layer;
         let (experiment, now) = (self.layer.experiment, self.layer.time);
         let end = checked_step_end(&self.iface, &experiment, &mut self.layer.first_step, now, t, h)?;
+        let checkpoint = self.model.checkpoint();
         match self.model.do_step(t, h) {
             Ok(info) => {
                 for e in &info.events {
@@ -435,22 +318,19 @@ impl<M: Model> Instance<M> {
             }
             Err(StepError::Discard { message, last_successful_time }) => {
                 let reached = discarded_at(last_successful_time, t, end);
-                self.layer.time = reached;
-                outcome.last_successful_time = reached;
+                self.model.roll_back(checkpoint)?;
+                self.layer = layer_before;
                 self.log(
                     LogCategory::Discard,
                     fmi3Discard,
-                    &format!("fmi3DoStep: step from {t} by {h} discarded at t = {reached}: {message}"),
+                    &format!(
+                        "fmi3DoStep: step from {t} by {h} discarded (the model failed at t = {reached}: \
+                         {message}); the FMU is back at t = {now}, where a smaller step may succeed"
+                    ),
                 );
                 Ok(fmi3Discard)
             }
             Err(StepError::Error(e)) => Err(e.into()),
         }
-    }
-
-    pub(crate) fn get_output_derivatives(&self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
-        let read = |vr, order| self.model.get_real_output_derivative(vr, order);
-        output_derivatives(&self.iface, var_type_name, vrs, orders, out, read)?;
-        Ok(fmi3OK)
     }
 }

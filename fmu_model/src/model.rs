@@ -1,5 +1,6 @@
 //! The model trait a model crate implements, and its error and result types.
 
+use std::any::Any;
 use std::fmt;
 use std::path::Path;
 
@@ -153,6 +154,21 @@ pub struct StepInfo {
     pub events: Vec<String>,
 }
 
+/// What a model keeps to undo a step: whatever [`Model::checkpoint`] chose to copy.
+pub type Checkpoint = Box<dyn Any + Send>;
+
+/// How far a model has come on its own clock: what the layers compare a restored FMU state's
+/// layer fields with (the bytes of both parts must describe one instance).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Progress {
+    /// The model keeps no clock of its own: nothing to compare.
+    Untracked,
+    /// Initialization has not ended: no step has been or can be made.
+    Initializing,
+    /// Initialized, at this time of its own clock.
+    Running(f64),
+}
+
 /// Experiment settings from `fmi2SetupExperiment`, passed to `Model::enter_initialization`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Experiment {
@@ -176,6 +192,18 @@ pub trait Model: Clone + Send + 'static {
 
     /// Creates an instance with every variable at its start value (also used by `fmi2Reset`).
     fn instantiate(resource_dir: Option<&Path>) -> Result<Self, ModelError>;
+
+    /// Whether the model cannot work without its `resources` folder: a layer whose standard
+    /// says so (FMI 3.0) then refuses an instantiation without one.
+    fn needs_resources() -> bool {
+        false
+    }
+
+    /// Where the model's own clock stands (see [`Progress`]); compared with the layer's after a
+    /// state is restored from bytes.
+    fn progress(&self) -> Progress {
+        Progress::Untracked
+    }
 
     /// Reads a Real variable.
     fn get_real(&self, vr: u32) -> Result<f64, ModelError>;
@@ -229,6 +257,20 @@ pub trait Model: Clone + Send + 'static {
     /// communication point, which may differ from the end of the previous step by the layer's
     /// tolerance (a model with its own clock moves it there).
     fn do_step(&mut self, current_time: f64, step: f64) -> Result<StepInfo, StepError>;
+
+    /// A copy of what [`Model::do_step`] changes, taken before a step that a layer may have to
+    /// undo (FMI 3.0: a discarded step leaves the FMU "in the same state as before the call").
+    /// The default copies the whole model; a model whose step changes a small part copies that.
+    fn checkpoint(&self) -> Checkpoint {
+        Box::new(self.clone())
+    }
+
+    /// Puts the model back where [`Model::checkpoint`] was taken, before the step that failed.
+    fn roll_back(&mut self, checkpoint: Checkpoint) -> Result<(), ModelError> {
+        *self =
+            *checkpoint.downcast::<Self>().map_err(|_| ModelError::new("not a checkpoint of this model"))?;
+        Ok(())
+    }
 
     /// Called by `fmi2Terminate`.
     fn terminate(&mut self) -> Result<(), ModelError> {
