@@ -834,9 +834,12 @@ struct SavedState {
     slots: usize,
     parameters: Parameters,
     start_time: f64,
-    inputs: [TowerInput; 4],
+    inputs: [TowerInput; INPUTS],
     simulation: Option<DynamicState>,
 }
+
+/// The inputs: the towers' horizontal displacements, left and right, then their vertical ones.
+const INPUTS: usize = 4;
 
 /// One tower's input as the importer sets it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -870,7 +873,7 @@ pub struct MaglevBridge<const SLOTS: usize> {
     parameters: Parameters,
     start_time: f64,
     /// Horizontal left, right, vertical left, right.
-    inputs: [TowerInput; 4],
+    inputs: [TowerInput; INPUTS],
     /// The running simulation, from fmi2ExitInitializationMode on.
     simulation: Option<Simulation>,
     /// In initialization mode: the simulation of the current parameters and start time, built
@@ -981,7 +984,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
             table: Arc::new(build_table(SLOTS)),
             parameters: scenario(),
             start_time: 0.0,
-            inputs: [TowerInput::default(); 4],
+            inputs: [TowerInput::default(); INPUTS],
             simulation: None,
             prepared: OnceCell::new(),
             derived: OnceCell::new(),
@@ -1140,7 +1143,7 @@ impl<const SLOTS: usize> Model for MaglevBridge<SLOTS> {
     /// the outputs it had; costs a model build, only after a failed step).
     fn roll_back(&mut self, checkpoint: Checkpoint) -> Result<(), ModelError> {
         let (state, inputs) = *checkpoint
-            .downcast::<(Option<DynamicState>, [TowerInput; 2])>()
+            .downcast::<(Option<DynamicState>, [TowerInput; INPUTS])>()
             .map_err(|_| ModelError::new("not a checkpoint of this model"))?;
         let simulation = match state {
             Some(state) => Some(
