@@ -1,4 +1,5 @@
-"""The system model GroundMotion -> MaglevBridge, three ways, and the direct run it must equal.
+"""The system model GroundMotion -> MaglevBridge, three ways, and the direct run it must equal:
+all four tower channels, horizontal and vertical, left and right.
 
     python examples/system/system.py [OUT]     (OUT defaults to out/system/)
 
@@ -6,14 +7,18 @@ builds OUT/GroundMotionMaglevBridge.ssp (SSP 1.0: SystemStructure.ssd, the two F
 resources/, one parameter set per component in resources/*.ssv) and
 OUT/GroundMotionMaglevBridge.fmu (a container FMU made with fmu-manipulation-toolbox's
 fmucontainer), runs the SSP with fmpy's SSP support and with OSP libcosim (libcosimpy), the
-container with fmpy's simulate_fmu, and the direct run (MaglevBridge alone, fed the record as
-its two inputs with ground.rightFromLag = false), and prints the differences and writes them
+container with fmpy's simulate_fmu, and the direct run (MaglevBridge alone, fed the records as
+its four inputs with ground.rightFromLag = false), and prints the differences and writes them
 to OUT/system_vs_direct.csv.
 
-Scenario: the FMUs' defaults, which are the default scenario of MaglevBridge (TAP017-E
-unshifted, train enters at 42.5 s) from 0 to its stopTime 46.4 s, step 0.005 s. It starts at
-0 s, where the record is still at rest, because fmpy's SSP master gives every connector the
-value 0.0 for the first step (it does not propagate outputs after initialization).
+Scenario: El Centro 1940 (Array #9, NGA-West2 RSN 6, data/PROVENANCE.md), whose horizontal
+180 and vertical UP components GroundMotion plays (record.number 4, record.verticalNumber 5,
+unscaled, unshifted), the right tower 80 m / 1000 m/s behind in both; MaglevBridge's defaults
+otherwise, the train entering at 2.5 s, shortly before the vertical peak (3.4 s) and the
+horizontal peak ground velocity (4.4 s); 0 to 6.4 s (3.9 s after the entry, as the TAP017-E
+scenario this example ran before: 42.5 to 46.4 s), step 0.005 s. It starts at 0 s, where the
+records are at rest, because fmpy's SSP master gives every connector the value 0.0 for the
+first step (it does not propagate outputs after initialization).
 
 How each master feeds MaglevBridge: values at the communication points, held over the step,
 no input derivatives (fmpy SSP, libcosim, the container and the direct run alike).
@@ -36,15 +41,24 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "examples", "crosscheck"))
 
 import scenario as S  # noqa: E402
+from maglev_tools.records import displacement, read_at2  # noqa: E402
 
 NAME = "GroundMotionMaglevBridge"
-START, STOP, STEP = 0.0, 46.4, S.STEP
-PORTS = [S.LEFT, S.RIGHT]
+START, STOP, STEP = 0.0, 6.4, S.STEP
+VERTICAL_LEFT, VERTICAL_RIGHT = "ground.verticalDisplacementLeft", "ground.verticalDisplacementRight"
+# GroundMotion's outputs wired to MaglevBridge's inputs of the same names.
+PORTS = [S.LEFT, S.RIGHT, VERTICAL_LEFT, VERTICAL_RIGHT]
+# The records GroundMotion plays: its record.number and record.verticalNumber, and the files.
+HORIZONTAL_RECORD, VERTICAL_RECORD = 4, 5
+RECORD_FILES = {S.LEFT: "RSN6_IMPVALL.I_I-ELC180.AT2", VERTICAL_LEFT: "RSN6_IMPVALL.I_I-ELC-UP.AT2"}
+# The right tower's lag: GroundMotion's defaults, span 80 m and wave speed 1000 m/s.
+LAG = 80.0 / 1000.0
 # Outputs of MaglevBridge that the system exposes (and the comparison reads).
 OUTPUTS = ["vehicle[1].gap", "vehicle[8].gap", "vehicle[1].acceleration", "vehicle[8].acceleration",
            "bridge.midspanAcceleration", "bridge.midspanDeflection", "train.maxAcceleration", "train.minGap"]
 # Start values per component (SSV parameter sets; the container's "start").
-PARAMETERS = {"bridge": {"ground.rightFromLag": False, "train.entryTime": 42.5}, "ground": {}}
+PARAMETERS = {"bridge": {"ground.rightFromLag": False, "train.entryTime": 2.5},
+              "ground": {"record.number": HORIZONTAL_RECORD, "record.verticalNumber": VERTICAL_RECORD}}
 COMPONENTS = {"ground": "GroundMotion.fmu", "bridge": "MaglevBridge.fmu"}
 
 
@@ -84,7 +98,7 @@ def ssd():
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
     xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="{NAME}">
-  <ssd:System name="{NAME}" description="GroundMotion plays back TAP017-E into MaglevBridge's tower inputs">
+  <ssd:System name="{NAME}" description="GroundMotion plays back El Centro 1940 (180 and UP) into MaglevBridge's four tower inputs">
     <ssd:Elements>
       <ssd:Component name="ground" type="application/x-fmu-sharedlibrary" source="resources/GroundMotion.fmu">
         <ssd:Connectors>
@@ -210,12 +224,20 @@ def run_container(fmu):
 
 
 def direct_table():
-    """The record as MaglevBridge's two inputs at the communication points (no shift)."""
-    return S.input_table(START, STOP, 0.0, right=True)
+    """The records as MaglevBridge's inputs of `PORTS` at the communication points: each left
+    tower the record at t, each right one at t - LAG (as GroundMotion plays them)."""
+    t = S.grid(START, STOP)
+    table = np.zeros(len(t), dtype=[("time", np.float64)] + [(p, np.float64) for p in PORTS])
+    table["time"] = t
+    for left, right in [(S.LEFT, S.RIGHT), (VERTICAL_LEFT, VERTICAL_RIGHT)]:
+        r = displacement(read_at2(os.path.join(ROOT, "data", RECORD_FILES[left])))
+        table[left] = r.at(t)
+        table[right] = r.at(t - LAG)
+    return table
 
 
 def run_direct(master="fmpy"):
-    """MaglevBridge alone with the record as input (rightFromLag = false), through fmpy or libcosim."""
+    """MaglevBridge alone with the records as inputs (rightFromLag = false), through fmpy or libcosim."""
     runner = S.run_fmpy if master == "fmpy" else S.run_libcosim
     return runner(S.BRIDGE_FMU, direct_table(), PARAMETERS["bridge"], OUTPUTS, START, STOP)
 

@@ -1,25 +1,29 @@
-"""The system model GroundMotion -> MaglevBridge (examples/system/system.py) as an SSP run by
-fmpy and by OSP libcosim, and as a fmucontainer FMU run by fmpy, against the direct run that
-feeds the record as MaglevBridge's inputs (ground.rightFromLag = false).
+"""The system model GroundMotion -> MaglevBridge (examples/system/system.py), all four tower
+channels (horizontal and vertical, left and right), as an SSP run by fmpy and by OSP libcosim,
+and as a fmucontainer FMU run by fmpy, against the direct run that feeds the records as
+MaglevBridge's inputs (ground.rightFromLag = false). It needs MaglevBridge's vertical inputs
+`ground.verticalDisplacementLeft` / `Right`.
 
 Tolerance: every master here holds the inputs over a step (no input derivatives, no
-interpolation), and GroundMotion's outputs at t_k are the record interpolated at t_k, so the
-systems equal the direct run up to rounding. What rounding gives over the 9280 steps of the
-default scenario (measured, worst output bridge.midspanAcceleration, as a fraction of its peak):
-libcosim SSP 7.9e-13 (against the direct run through libcosim: the same nanosecond grid);
-fmpy SSP 2.0e-10, container 2.0e-10 (against the direct run through fmpy). Those two masters
-accumulate time += 0.005, which drifts by 5.3e-12 s at 46.4 s from fmpy's k * 0.005; the FMU
-integrates the time it is given, so the train position and ground motion are evaluated 5e-12 s
-apart (the fmpy SSP against a direct run with the same accumulated time: 7.8e-13).
-The tolerance, 1e-8 of each output's peak, is 50 times the worst of these and far below what
-interpolating the inputs linearly over a step instead of holding them changes (O(step x rate);
-measured with input derivatives set: 8.4e-2 of the peak for bridge.midspanAcceleration, 1.4e-2
-for train.maxAcceleration), so a master that interpolated would fail it.
+interpolation), and GroundMotion's outputs at t_k are the records interpolated at t_k, so the
+systems equal the direct run up to rounding. What rounding gives over the 1280 steps of the
+El Centro scenario, measured with the two horizontal channels only (before MaglevBridge had
+vertical inputs; worst output bridge.midspanAcceleration, as a fraction of its peak): fmpy SSP
+1.5e-12, libcosim SSP 1.1e-12, container 1.1e-12. On the 9280 steps of the TAP017-E scenario
+this example ran before, the fmpy SSP and the container reached 2.0e-10, because those two
+masters accumulate time += 0.005, which drifts from fmpy's k * 0.005 (5.3e-12 s at 46.4 s),
+and the FMU evaluates the train position and ground motion at the time it is given.
+The tolerance, 1e-8 of each output's peak, is 50 times the worst of these (2.0e-10) and far
+below what interpolating the inputs linearly over a step instead of holding them changes
+(O(step x rate); measured on the TAP017-E scenario with input derivatives set: 8.4e-2 of the
+peak for bridge.midspanAcceleration, 1.4e-2 for train.maxAcceleration), so a master that
+interpolated would fail it.
 """
 
 import os
 import sys
 
+import numpy as np
 import pytest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -41,6 +45,12 @@ def direct():
     return {"fmpy": Y.run_direct("fmpy"), "libcosim": Y.run_direct("libcosim")}
 
 
+def test_the_direct_table_carries_both_components():
+    table = Y.direct_table()
+    for port in Y.PORTS:
+        assert np.ptp(table[port]) > 0.01, port  # El Centro: 8.7 cm horizontal, 2.7 cm vertical peaks
+
+
 def test_the_direct_run_shakes_the_train(direct):
     r = direct["fmpy"]
     assert len(r) == Y.steps()
@@ -55,9 +65,11 @@ def test_the_ssp_holds_both_fmus_and_the_parameter_set(built):
     with zipfile.ZipFile(built["ssp"]) as z:
         names = set(z.namelist())
     assert {"SystemStructure.ssd", "resources/GroundMotion.fmu", "resources/MaglevBridge.fmu",
-            "resources/bridge.ssv"} <= names
+            "resources/bridge.ssv", "resources/ground.ssv"} <= names
     ssd = read_ssd(built["ssp"], validate=True)  # fmpy checks it against the SSP 1.0 schema
-    assert len(ssd.system.connections) == 2
+    assert sorted((c.startConnector, c.endConnector) for c in ssd.system.connections) == \
+        sorted((p, p) for p in Y.PORTS)
+    assert len(Y.PORTS) == 4
 
 
 @pytest.mark.parametrize("system,master", [("fmpy-ssp", "fmpy"), ("libcosim-ssp", "libcosim"),
