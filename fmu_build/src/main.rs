@@ -1,7 +1,8 @@
 //! Builds the project's FMUs into `target/fmu/`.
 //!
 //! `cargo run --release -p fmu_build` builds MaglevBridge.fmu with the default 8 vehicle slots.
-//! Options: `--slots N` (a build for longer trains, written as MaglevBridge-N.fmu),
+//! `--help` lists the options (clap): `--slots N` (a build for longer trains, written as
+//! MaglevBridge-N.fmu; only the models with slots are built),
 //! `--out DIR`, `--model-description` to rewrite the committed
 //! `modelDescription/modelDescription.xml` from the variable table, `--bench` to build the
 //! benchmark FMUs too (NullOutputs.fmu), and `--platforms all` (or a comma list of platform
@@ -22,6 +23,7 @@
 mod archive;
 mod documentation;
 
+use clap::Parser;
 use fmi2_export::model_description_xml;
 use fmi2_export::package::{fmu_files_for_platforms, PlatformLibrary};
 use fmu_build::platform::{unnamed_binaries_dir, Platform};
@@ -102,50 +104,87 @@ const PRODUCTS: &[Product] = &[
     },
 ];
 
+/// The command line (clap): `fmu_build --help` prints it.
+#[derive(Parser)]
+#[command(
+    name = "fmu_build",
+    version,
+    about = "Builds the project's FMUs (FMI 2.0 and FMI 3.0) into target/fmu/",
+    long_about = "Builds the project's FMUs (FMI 2.0 and FMI 3.0) into target/fmu/: MaglevBridge.fmu and \
+                  GroundMotion.fmu, and their FMI 3.0 builds in target/fmu/fmi3/. Without options, every \
+                  model with the host's library only."
+)]
+struct Cli {
+    /// Vehicle slots of MaglevBridge (at least 2): builds only the models with slots, written as
+    /// MaglevBridge-N.fmu (MaglevBridge.fmu for the default 8); the other FMUs are left as they are
+    #[arg(long, value_name = "N", value_parser = parse_slots)]
+    slots: Option<usize>,
+    /// Output folder [default: target/fmu in the workspace]
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Also rewrite the committed modelDescription/**/modelDescription.xml from the variable tables
+    #[arg(long)]
+    model_description: bool,
+    /// Also build the benchmark FMUs (NullOutputs.fmu)
+    #[arg(long)]
+    bench: bool,
+    /// Platforms to build the libraries for: `all`, or a comma list of linux64/x86_64-linux,
+    /// win64/x86_64-windows, aarch64-linux [default: the host's]
+    #[arg(long, value_name = "LIST", value_parser = parse_platforms)]
+    platforms: Option<PlatformList>,
+}
+
+/// A parsed `--platforms` list (a newtype, so that clap takes it as one value).
+#[derive(Clone)]
+struct PlatformList(Vec<Platform>);
+
+fn parse_platforms(list: &str) -> Result<PlatformList, String> {
+    Platform::parse_list(list).map(PlatformList)
+}
+
+fn parse_slots(value: &str) -> Result<usize, String> {
+    let slots: usize = value.parse().map_err(|_| format!("{value}: not a number"))?;
+    let max = maglev_models::maglev_bridge::MAX_SLOTS;
+    if !(2..=max).contains(&slots) {
+        return Err(format!("{slots}: must be in [2, {max}]"));
+    }
+    Ok(slots)
+}
+
+/// What one run builds, resolved from the command line.
 struct Options {
     slots: usize,
+    /// `--slots` was given: only the models with slots are built.
+    slots_only: bool,
     out: PathBuf,
     model_description: bool,
     bench: bool,
     platforms: Vec<Platform>,
 }
 
-fn parse(root: &Path) -> Result<Options, String> {
-    let mut options = Options {
-        slots: maglev_models::maglev_bridge::DEFAULT_SLOTS,
-        out: root.join("target").join("fmu"),
-        model_description: false,
-        bench: false,
-        platforms: Vec::new(),
-    };
-    let mut args = std::env::args().skip(1);
-    while let Some(arg) = args.next() {
-        match arg.as_str() {
-            "--slots" => {
-                let value = args.next().ok_or("--slots needs a number")?;
-                options.slots = value.parse().map_err(|_| format!("--slots {value}: not a number"))?;
-                let max = maglev_models::maglev_bridge::MAX_SLOTS;
-                if !(2..=max).contains(&options.slots) {
-                    return Err(format!("--slots {}: must be in [2, {max}]", options.slots));
-                }
-            }
-            "--out" => options.out = PathBuf::from(args.next().ok_or("--out needs a folder")?),
-            "--model-description" => options.model_description = true,
-            "--bench" => options.bench = true,
-            "--platforms" => {
-                options.platforms = Platform::parse_list(&args.next().ok_or("--platforms needs a list")?)?
-            }
-            other => {
-                return Err(format!("unknown option {other}; see the doc comment of fmu_build/src/main.rs"))
-            }
+fn options(cli: Cli, root: &Path) -> Result<Options, String> {
+    let platforms = match cli.platforms {
+        Some(PlatformList(platforms)) => platforms,
+        None => {
+            vec![Platform::host().ok_or("this host is none of the platforms; name them with --platforms")?]
         }
+    };
+    Ok(Options {
+        slots: cli.slots.unwrap_or(maglev_models::maglev_bridge::DEFAULT_SLOTS),
+        slots_only: cli.slots.is_some(),
+        out: cli.out.unwrap_or_else(|| root.join("target").join("fmu")),
+        model_description: cli.model_description,
+        bench: cli.bench,
+        platforms,
+    })
+}
+
+impl Options {
+    /// Whether this run builds `product`: `--bench` adds the benchmark FMUs, `--slots` keeps
+    /// only the models with slots (so a longer train's build leaves GroundMotion.fmu alone).
+    fn builds(&self, product: &Product) -> bool {
+        (self.bench || !product.bench_only) && (!self.slots_only || product.slots_variable.is_some())
     }
-    if options.platforms.is_empty() {
-        let host =
-            Platform::host().ok_or("this host is none of the platforms; name them with --platforms")?;
-        options.platforms.push(host);
-    }
-    Ok(options)
 }
 
 fn workspace_root() -> PathBuf {
@@ -299,14 +338,14 @@ fn compile(
 
 fn main() -> ExitCode {
     let root = workspace_root();
-    let options = match parse(&root) {
+    let options = match options(Cli::parse(), &root) {
         Ok(options) => options,
         Err(message) => {
             eprintln!("fmu_build: {message}");
             return ExitCode::from(2);
         }
     };
-    for product in PRODUCTS.iter().filter(|p| options.bench || !p.bench_only) {
+    for product in PRODUCTS.iter().filter(|p| options.builds(p)) {
         let fmi3 = product.fmi3.as_ref().map(|fmi3| build_fmi3(product, fmi3, &options, &root));
         for result in std::iter::once(build(product, &options, &root)).chain(fmi3) {
             match result {

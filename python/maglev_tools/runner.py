@@ -6,8 +6,9 @@ modelDescription.xml), a simulated time window, optional tower displacement inpu
 outputs whose histories are wanted. `FmuInstance.run(case)` returns a `Result` with the final
 values of the crossing summaries and calculated parameters (`ModelVariables.final_values`: what
 the XML declares, nothing listed here), the histories, and the status: a communication step that
-returns fmi2Discard (a magnet touched the guideway, or the iteration did not converge) is
-recorded as status "discard" with the last successful time, not raised.
+returns fmi2Discard is recorded, not raised, with the last successful time: as status "contact"
+when the FMU logged that a magnet touched the guideway (`Result.contact`: time, mass, position,
+gap, the logged reason), else as "discard" (the iteration did not converge, ...).
 
 A case without a stop time runs until the FMU's own crossing window ends (train.crossingEnd, a
 calculated parameter read after fmi2ExitInitializationMode) plus a tail; a case without a step
@@ -24,6 +25,7 @@ t0 (only the tower separation d_xL - d_x0 loads the bridge).
 import atexit
 from dataclasses import dataclass, field
 import os
+import re
 import shutil
 import tempfile
 import threading
@@ -43,12 +45,17 @@ FMI2_LAST_SUCCESSFUL_TIME = 2  # fmi2StatusKind
 CROSSING_START, CROSSING_END = "train.crossingStart", "train.crossingEnd"
 ENTRY_TIME = "train.entryTime"
 CALCULATED_CACHE_SIZE = 4096  # parameter sets whose calculated parameters an instance remembers
+LOG_LINES = 20  # warnings and errors an instance keeps of one run (FmuInstance.log)
+# The FMU's log line when a gap closes (SolverError::GapClosed): mass (1-based), time, gap.
+_CONTACT = re.compile(r"mass (\d+) touched the guideway at t = ([-+0-9.eE]+) s \(gap ([-+0-9.eE]+) m\)")
 
 
-def default_fmu_path():
-    """$MAGLEV_FMU, else the project's build target/fmu/MaglevBridge.fmu."""
-    root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-    return os.environ.get("MAGLEV_FMU", os.path.join(root, "target", "fmu", "MaglevBridge.fmu"))
+def default_fmu_path() -> str:
+    """$MAGLEV_FMU, else the FMI 2.0 MaglevBridge.fmu of `fmus.fmu_path` (the installed
+    package's, or in a source checkout the build target/fmu/MaglevBridge.fmu)."""
+    from .fmus import fmu_path
+
+    return os.environ.get("MAGLEV_FMU") or fmu_path("MaglevBridge", "2.0", must_exist=False)
 
 
 @dataclass
@@ -66,6 +73,7 @@ class Case:
     histories: tuple = ()
     history_every: int = 1  # record histories every n communication steps
     tag: dict = field(default_factory=dict)  # carried into the Result (e.g. speed, vehicle)
+    input_derivatives: bool = True  # send each step's input slope (False: inputs held over a step)
 
     def stop_time(self, fmu):
         """`stop`, else train.crossingEnd + `tail` as `fmu` (an FmuInstance) computes it."""
@@ -75,14 +83,34 @@ class Case:
 
 
 @dataclass
+class Contact:
+    """A closed gap: the step the FMU discarded because a magnet touched the guideway."""
+
+    time: float  # s, the end of the internal step in which the gap closed
+    mass: int  # 1-based: outputs vehicle[mass].*
+    position: float  # m along the span: vehicle[mass].position, moved on at train.speed to `time`
+    gap: float  # m, the gap that step reached (<= 0)
+    reason: str  # the FMU's logged line
+
+    def as_dict(self) -> dict:
+        """The contact as plain data (contact_time, contact_mass, ...), for tables."""
+        return {"contact_time": self.time, "contact_mass": self.mass, "contact_position": self.position,
+                "contact_gap": self.gap}
+
+
+@dataclass
 class Result:
+    """What `FmuInstance.run` gives for a case: status, final values, histories, and for a run
+    stopped early the last successful time (`failed_at`), the message and any `contact`."""
+
     tag: dict
-    status: str  # "ok" or "discard"
+    status: str  # "ok", "contact" (a gap closed), "discard", "error" or "fatal"
     values: dict  # final values of ModelVariables.final_values()
     histories: dict  # name -> array, plus "time"
     message: str = ""
     failed_at: float = None  # last successful time of a discarded run
     seconds: float = 0.0
+    contact: Contact = None  # status "contact": where and when the gap closed
 
     @property
     def ok(self):
@@ -96,10 +124,12 @@ class Result:
 class FmuInstance:
     """One FMU2Slave reused across cases (fmi2Reset between them).
 
-    `logger`, when given, is called as logger(status, category, message) for each message the
-    FMU logs (status an int, fmi2OK = 0 ... fmi2Fatal = 4) instead of fmpy's printing."""
+    The FMU's warnings and errors of the current run are kept in `log` (at most LOG_LINES) and
+    added to a failed run's `Result.message`; `logger`, when given, is also called as
+    logger(status, category, message) for each message the FMU logs (status an int, fmi2OK = 0
+    ... fmi2Fatal = 4). Nothing is printed."""
 
-    def __init__(self, fmu_path=None, unzipdir=None, name="maglev", logger=None):
+    def __init__(self, fmu_path: str = None, unzipdir: str = None, name: str = "maglev", logger=None):
         fmu_path = fmu_path or default_fmu_path()
         self._own_dir = unzipdir is None
         self.unzipdir = extract(fmu_path) if unzipdir is None else unzipdir
@@ -109,7 +139,15 @@ class FmuInstance:
         self.slave = FMU2Slave(guid=self.description.guid, unzipDirectory=self.unzipdir,
                                modelIdentifier=self.description.coSimulation.modelIdentifier,
                                instanceName=name)
-        self._callbacks = _logging_callbacks(logger) if logger is not None else None
+        self.log = []
+
+        def keep(status, category, message):
+            if status > 0 and len(self.log) < LOG_LINES:
+                self.log.append(message)
+            if logger is not None:
+                logger(status, category, message)
+
+        self._callbacks = _logging_callbacks(keep)
         self.slave.instantiate(callbacks=self._callbacks)
         self._fresh = True
         self._calculated = {}  # parameter set -> calculated parameters
@@ -174,27 +212,31 @@ class FmuInstance:
         the same train entering at t = 0."""
         return self.crossing_window({**parameters, ENTRY_TIME: 0.0})[1]
 
-    def run(self, case: Case, capture_errors=False) -> Result:
+    def run(self, case: Case, capture_errors: bool = False, sample=None) -> Result:
         """Runs `case`. A doStep that returns fmi2Discard or fmi2Error is always recorded in the
         Result; with `capture_errors` so is a failure before the first step (a value refused by
         fmi2SetReal/Integer/Boolean, an unknown name, fmi2ExitInitializationMode refusing the
         parameters): status "error" (or "discard", "fatal" as the FMU answered), `values` empty,
-        `failed_at` None. Without it such a failure raises, as before."""
+        `failed_at` None. Without it such a failure raises, as before.
+
+        `sample(time)`, when given, is called after initialisation and after each successful
+        communication step (e.g. fmpy's `Recorder.sample`, as `simulation.simulate` does)."""
+        self.log.clear()
         if not capture_errors:
-            return self._run_steps(case)
+            return self._run_steps(case, sample)
         began = _time.perf_counter()
         try:
-            return self._run_steps(case)
+            return self._run_steps(case, sample)
         except (FMICallException, KeyError, ValueError, TypeError) as e:
             if isinstance(e, FMICallException):
                 status = FMI2_STATUS.get(e.status, "error")
             else:
                 status = "error"
-            message = str(e.args[0]) if isinstance(e, KeyError) and e.args else str(e)
+            message = _with_log(str(e.args[0]) if isinstance(e, KeyError) and e.args else str(e), self.log)
             return Result(tag=dict(case.tag), status=status, values={}, histories={}, message=message,
                           failed_at=None, seconds=_time.perf_counter() - began)
 
-    def _run_steps(self, case: Case) -> Result:
+    def _run_steps(self, case: Case, sample=None) -> Result:
         began = _time.perf_counter()
         start, stop = float(case.start), case.stop_time(self)
         h = float(case.step if case.step is not None else self.model_variables.default_step)
@@ -216,6 +258,8 @@ class FmuInstance:
             s.setReal(refs, [d[0] for d, _ in inputs])
         s.enterInitializationMode()
         s.exitInitializationMode()
+        if sample is not None:
+            sample(grid[0])
         hist_refs = self.vr([n for n in case.histories if self.variables[n].type == "Real"])
         hist_names = [n for n in case.histories if self.variables[n].type == "Real"]
         int_names = [n for n in case.histories if self.variables[n].type == "Integer"]
@@ -228,9 +272,11 @@ class FmuInstance:
             t = grid[i]
             if inputs:
                 s.setReal(refs, [d[i] for d, _ in inputs])
-                s.setRealInputDerivatives(refs, order, [r[i] for _, r in inputs])
+                if case.input_derivatives:
+                    s.setRealInputDerivatives(refs, order, [r[i] for _, r in inputs])
             try:
-                s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+                # To the grid's next point exactly, as fmpy steps: no drift of the master's clock.
+                s.doStep(currentCommunicationPoint=t, communicationStepSize=grid[i + 1] - t)
             except FMICallException as e:
                 status, message = ("discard" if e.status == 2 else "error"), str(e)
                 try:
@@ -238,6 +284,8 @@ class FmuInstance:
                 except Exception:  # noqa: BLE001 - the status itself is what matters
                     failed_at = float(t)
                 break
+            if sample is not None:
+                sample(grid[i + 1])
             if (hist_refs or int_refs) and (i + 1) % every == 0:
                 times.append(grid[i + 1])
                 rows.append(s.getReal(hist_refs) if hist_refs else [])
@@ -249,6 +297,13 @@ class FmuInstance:
             if status == "ok":
                 raise
             values = {}  # fmi2Error / fmi2Fatal: the FMU need not answer any more
+        contact = None
+        if status == "discard":
+            contact = self._contact(case, failed_at)
+            if contact is not None:
+                status = "contact"
+        if status != "ok":
+            message = _with_log(message, self.log)
         histories = {"time": np.array(times)}
         table = np.array(rows, dtype=float).reshape(len(rows), len(hist_names))
         for j, n in enumerate(hist_names):
@@ -257,7 +312,23 @@ class FmuInstance:
         for j, n in enumerate(int_names):
             histories[n] = itable[:, j]
         return Result(tag=dict(case.tag), status=status, values=values, histories=histories, message=message,
-                      failed_at=failed_at, seconds=_time.perf_counter() - began)
+                      failed_at=failed_at, seconds=_time.perf_counter() - began, contact=contact)
+
+    def _contact(self, case: Case, failed_at: float):
+        """The Contact of a discarded step whose logged reason is a closed gap, else None. The
+        mass's position is read at the last accepted time and moved on at the train's speed."""
+        for line in self.log:
+            found = _CONTACT.search(line)
+            if found is None:
+                continue
+            mass, time, gap = int(found.group(1)), float(found.group(2)), float(found.group(3))
+            try:
+                position, speed = self._read([f"vehicle[{mass}].position", "train.speed"]).values()
+            except (FMICallException, KeyError):
+                return Contact(time=time, mass=mass, position=float("nan"), gap=gap, reason=line)
+            since = time - failed_at if failed_at is not None else 0.0
+            return Contact(time=time, mass=mass, position=float(position + speed * since), gap=gap, reason=line)
+        return None
 
     def close(self):
         """Terminates and frees the instance, and removes the folder it extracted."""
@@ -315,6 +386,13 @@ def crossing_duration(parameters, fmu_path=None):
     """Time from the first mass's entry to the last one's exit of the span (s), from the FMU."""
     with _probes_lock:
         return probe_instance(fmu_path).crossing_duration(parameters)
+
+
+def _with_log(message: str, log) -> str:
+    """`message` and the FMU's logged lines that it does not already hold, joined by "; "."""
+    lines = [message] if message else []
+    lines += [m for m in log if m and m not in lines]
+    return "; ".join(lines)[:2000]
 
 
 def _logging_callbacks(logger):
