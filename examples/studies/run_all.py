@@ -1,55 +1,13 @@
-"""Runs every study of examples/studies/ and writes OUT/REPORT.md.
+"""Runs every study of the paper and writes OUT/REPORT.md (maglev_tools.paper_studies.run_all).
 
-Usage: python examples/studies/run_all.py [--out DIR] [--quick] [--jobs N] [--no-progress] [--fmu PATH]
-(ground-motion options are passed on to the seismic studies: seismic.py, constraints.py, section_6_5.py,
-converged.py, rail_seeds.py)."""
+Usage: python examples/studies/run_all.py [--out DIR] [--quick] [--jobs N] [--no-progress] [--fmu PATH],
+or with the package installed: maglev-bridge study all [...] (one study: maglev-bridge study NAME)."""
 
-import argparse
 import os
 import sys
-import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
-
-import constraints  # noqa: E402
-import converged  # noqa: E402
-import rail_seeds  # noqa: E402
-import report  # noqa: E402
-import section_6_5  # noqa: E402
-import seismic  # noqa: E402
-import speed_sweep  # noqa: E402
-import tables  # noqa: E402
-import tr06  # noqa: E402
-import ziegler_nichols  # noqa: E402
-
-STUDIES = [tables, tr06, ziegler_nichols, speed_sweep, seismic, constraints, section_6_5, converged, rail_seeds]
-GROUND = (seismic, constraints, section_6_5, converged, rail_seeds)
-
-
-def main(argv=None):
-    argv = list(sys.argv[1:] if argv is None else argv)
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0], add_help=True)
-    p.add_argument("--out", default=os.path.join("out", "studies"))
-    known, _ = p.parse_known_args(argv)
-    common = [a for a in argv]
-    # Options meant for the ground-motion studies only.
-    ground_only = {"--record", "--baseline", "--scale", "--window", "--entry", "--lead"}
-    plain, i = [], 0
-    while i < len(common):
-        if common[i] in ground_only:
-            i += 3 if common[i] == "--window" else 2
-            continue
-        plain.append(common[i])
-        i += 1
-    began = time.perf_counter()
-    for study in STUDIES:
-        t0 = time.perf_counter()
-        study.main(common if study in GROUND else plain)
-        print(f"[{study.NAME}: {time.perf_counter() - t0:.1f} s]\n")
-    print(f"wrote {report.write_report(known.out)} ({time.perf_counter() - began:.1f} s in all)")
-
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from maglev_tools.paper_studies.run_all import main  # noqa: E402
 
 if __name__ == "__main__":
     main()

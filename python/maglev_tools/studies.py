@@ -63,9 +63,13 @@ def add_ground_options(p):
     return p
 
 
-def default_record_path(name):
-    """data/<name> in the project, else ../shared/data/<name>."""
-    for folder in (os.path.join(ROOT, "data"), os.path.join(ROOT, "..", "shared", "data")):
+PACKAGE_DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")  # the wheel's copy of data/
+
+
+def default_record_path(name: str) -> str:
+    """The record <name>: the installed package's copy, else data/<name> in the project, else
+    ../shared/data/<name>."""
+    for folder in (PACKAGE_DATA, os.path.join(ROOT, "data"), os.path.join(ROOT, "..", "shared", "data")):
         path = os.path.join(folder, name)
         if os.path.exists(path):
             return os.path.abspath(path)

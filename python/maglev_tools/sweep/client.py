@@ -10,10 +10,86 @@ import threading
 import time
 import uuid
 
+from .. import __version__
 from .cases import Model, expand, load_record, recorded_maxima
 from .parquet import PartWriter, completed_ids, dataset, schema
 from .study import Study, StudyError, load_study
-from .worker import FmuBlob, run_chunk
+from .worker import FmuBlob, open_fmu, run_chunk
+
+
+class ClusterError(RuntimeError):
+    """A cluster that cannot run a study: one message naming each node and what it lacks."""
+
+
+# Runs on the scheduler and on every worker before anything of the package is sent there. Built
+# from source in a module of its own, so that it is pickled by value (cloudpickle): unpickling it
+# needs nothing of maglev_tools, whose absence it reports.
+_PROBE_SOURCE = """
+def probe():
+    import sys
+    try:
+        import maglev_tools
+    except Exception as error:
+        return {"error": f"cannot import maglev_tools ({type(error).__name__}: {error})",
+                "python": sys.executable}
+    return {"version": getattr(maglev_tools, "__version__", "unknown"), "python": sys.executable}
+"""
+
+
+def _probe():
+    namespace = {"__name__": "maglev_cluster_probe"}
+    exec(_PROBE_SOURCE, namespace)  # noqa: S102 - our own constant source, see above
+    return namespace["probe"]
+
+
+def _node_problem(answer: dict):
+    if "error" in answer:
+        return f"{answer['error']} (python {answer['python']})"
+    if answer["version"] != __version__:
+        return f"maglev_tools {answer['version']}, the client has {__version__} (python {answer['python']})"
+    return None
+
+
+def check_cluster(client, blob=None) -> dict:
+    """Checks that the scheduler and every worker of `client`'s cluster import maglev_tools of
+    this version and, given the scattered FMU `blob`, that every worker opens the FMU (extracts
+    it and instantiates its binary); raises ClusterError naming every node that cannot, before
+    any case is submitted. Returns {worker address: the FMU's platform folder} when it passes."""
+    problems = []
+    probe = _probe()
+    try:
+        answer = client.run_on_scheduler(probe)
+    except Exception as error:  # noqa: BLE001 - whatever the scheduler answers, it is the message
+        answer = {"error": f"cannot run a check ({type(error).__name__}: {error})", "python": "?"}
+    problem = _node_problem(answer)
+    if problem:
+        problems.append(f"scheduler {client.scheduler.address}: {problem}")
+    workers = sorted(client.scheduler_info(n_workers=-1)["workers"])
+    if not workers:
+        problems.append(f"scheduler {client.scheduler.address}: no workers")
+    answers = client.run(probe, workers=workers) if workers else {}
+    importing = []
+    for address in workers:
+        problem = _node_problem(answers.get(address, {"error": "no answer", "python": "?"}))
+        if problem:
+            problems.append(f"worker {address}: {problem}")
+        else:
+            importing.append(address)
+    opened = {}
+    if blob is not None and not problems:
+        futures = {a: client.submit(open_fmu, blob, workers=[a], allow_other_workers=False, pure=False,
+                                    key=f"maglev-check-{uuid.uuid4().hex[:12]}") for a in importing}
+        for address, future in futures.items():
+            ok, detail = future.result()
+            if ok:
+                opened[address] = detail
+            else:
+                problems.append(f"worker {address}: cannot open the FMU ({detail})")
+    if problems:
+        raise ClusterError(f"the cluster cannot run this study, nothing was submitted: {'; '.join(problems)}. "
+                           f"Install maglev-bridge {__version__} (the same wheel) on the scheduler and every worker "
+                           "(docs/DASK.md)")
+    return opened
 
 
 @dataclass
@@ -141,8 +217,10 @@ def run_study(study, out, client=None, scheduler=None, workers=2, threads=1, pro
     last_flush = time.perf_counter()
     run_began = time.perf_counter()
     try:
+        check_cluster(client)  # before anything of the package reaches the cluster
         blob = client.scatter(FmuBlob(os.path.basename(model.path), model.data, model.sha256), broadcast=True,
                               hash=False)
+        check_cluster(client, blob)
         records = client.scatter(loaded, broadcast=True, hash=False) if loaded else {}  # name -> future
         outputs = {"maxima": recorded_maxima(study, model), "histories": study.histories,
                    "history_every": study.history_every}

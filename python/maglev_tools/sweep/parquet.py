@@ -17,6 +17,8 @@ def schema(study: Study, model: Model, cases):
 
     fields = [("case_id", pa.string()), ("case_index", pa.int64()), ("study", pa.string()), ("status", pa.string()),
               ("message", pa.string()), ("failed_at", pa.float64()), ("seconds", pa.float64()),
+              ("contact_time", pa.float64()), ("contact_mass", pa.int64()), ("contact_position", pa.float64()),
+              ("contact_gap", pa.float64()),
               ("worker", pa.string()), ("finished", pa.string()), ("fmu_guid", pa.string()),
               ("fmu_version", pa.string()), ("fmu_sha256", pa.string()), ("label", pa.string()),
               ("record", pa.string()), ("record_file", pa.string()), ("record_sha256", pa.string()),

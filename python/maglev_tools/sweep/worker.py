@@ -13,6 +13,8 @@ from ..records import G
 from ..runner import Case, FmuInstance
 
 RIDE_LIMIT = 0.05 * G  # m/s^2: the 0.05 g ride limit
+# The contact columns of a row (runner.Contact.as_dict), null where no gap closed.
+CONTACT_NONE = {"contact_time": None, "contact_mass": None, "contact_position": None, "contact_gap": None}
 
 
 class FmuBlob:
@@ -68,15 +70,7 @@ def _instance(blob):
         instances = _THREAD.instances = {}
     inst = instances.get(blob.sha256)
     if inst is None:
-        log = []
-
-        def logger(status, category, message):
-            if status > 0 and len(log) < 20:
-                log.append(message)
-
-        inst = FmuInstance(unzipdir=_unzipped(blob), name=f"maglev-{os.getpid()}-{threading.get_ident()}",
-                           logger=logger)
-        inst.log = log
+        inst = FmuInstance(unzipdir=_unzipped(blob), name=f"maglev-{os.getpid()}-{threading.get_ident()}")
         instances[blob.sha256] = inst
         with _LOCK:
             _STATS["instances"] += 1
@@ -98,10 +92,17 @@ def worker_stats():
         return {**_STATS, "pid": os.getpid()}
 
 
-def _message(result_message, log):
-    lines = [result_message] if result_message else []
-    lines += [m for m in log if m and m not in lines]
-    return "; ".join(lines)[:2000]
+def open_fmu(blob):
+    """(True, the FMU's platform folder) when this worker extracts the scattered FMU and
+    instantiates its binary (the instance is kept for the cases), else (False, why)."""
+    try:
+        _instance(blob)
+        from fmpy import platform
+
+        return True, f"binaries/{platform}"
+    except Exception as e:  # noqa: BLE001 - the reason is the answer
+        _drop_instance(blob)
+        return False, f"{type(e).__name__}: {e}"
 
 
 def _run_one(blob, records, spec, outputs):
@@ -111,13 +112,12 @@ def _run_one(blob, records, spec, outputs):
                 histories=tuple(outputs["histories"]), history_every=outputs["history_every"])
     for attempt in (0, 1):
         inst = _instance(blob)
-        inst.log.clear()
         try:
             result = inst.run(case, capture_errors=True)
         except Exception as e:  # noqa: BLE001 - a Python failure of one case is recorded, not raised
             _drop_instance(blob)
             return None, f"{type(e).__name__}: {e}; {traceback.format_exc(limit=3)}"
-        message = _message(result.message, inst.log)
+        message = result.message
         if result.status == "fatal" or (not result.ok and "fmi2Reset" in result.message):
             _drop_instance(blob)  # the instance is unusable: a fresh one for the next case
             if attempt == 0 and "fmi2Reset" in result.message:
@@ -135,11 +135,14 @@ def run_chunk(blob, records, specs, outputs):
         row = {"case_id": spec.id, "case_index": spec.index, "worker": worker,
                "finished": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="milliseconds"),
                **spec.columns}
+        row.update(CONTACT_NONE)
         if result is None:
             row.update(status="error", message=message, failed_at=None, seconds=None)
             values = {}
         else:
             row.update(status=result.status, message=message, failed_at=result.failed_at, seconds=result.seconds)
+            if result.contact is not None:
+                row.update(result.contact.as_dict())
             values = result.values
         for name in outputs["maxima"]:
             row[name] = values.get(name)
@@ -156,10 +159,10 @@ def run_chunk(blob, records, specs, outputs):
 
 
 def _exceedance(row, values):
-    """Gap band and ride limit flags: a discarded crossing (gap closed, no convergence) exceeds
-    both; a case that did not run has neither (null)."""
+    """Gap band and ride limit flags: a crossing that ended in contact (a gap closed) or was
+    discarded (no convergence) exceeds both; a case that did not run has neither (null)."""
     status = row["status"]
-    if status == "discard":
+    if status in ("contact", "discard"):
         return {"gap_band_exceeded": True, "ride_limit_exceeded": True}
     if status != "ok" or "train.minGap" not in values:
         return {"gap_band_exceeded": None, "ride_limit_exceeded": None}

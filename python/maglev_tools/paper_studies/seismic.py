@@ -18,15 +18,13 @@ summary.json into OUT/seismic/.
 """
 
 import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from maglev_tools.runner import Case, crossing_window, run_cases  # noqa: E402
-from maglev_tools.studies import (G, RESULT_HEADER, VEHICLES, Ground, Study, add_ground_options,  # noqa: E402
-                                  crossing_cases, failures, legend_below, parser, profile, progress, resonant_speeds, result_rows,
-                                  series, setup_matplotlib, speeds, stations)
+from ..runner import Case, crossing_window, run_cases
+from ..studies import (G, RESULT_HEADER, VEHICLES, Ground, Study, add_ground_options,
+                        crossing_cases, failures, legend_below, parser, profile, progress, resonant_speeds, result_rows,
+                        series, setup_matplotlib, speeds, stations)
 
 NAME = "seismic"
 CONFIGS = {"no ground motion": ({}, False), "seismic c=1000": ({"ground.waveSpeed": 1000.0}, True),

@@ -14,15 +14,12 @@
 Writes convergence.csv, rail_seeds.csv and summary.json into OUT/converged/.
 """
 
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from maglev_tools.runner import Case, calculated_parameters, run_cases  # noqa: E402
-from maglev_tools.studies import (VEHICLES, Ground, Study, add_ground_options, parser, progress,  # noqa: E402
-                                  resonant_speeds)
+from ..runner import Case, calculated_parameters, run_cases
+from ..studies import (VEHICLES, Ground, Study, add_ground_options, parser, progress,
+                        resonant_speeds)
 
 NAME = "converged"
 QUANTITIES = ["train.maxAcceleration", "bridge.maxDeckAcceleration", "raw deck maximum", "train.maxComfortRms",

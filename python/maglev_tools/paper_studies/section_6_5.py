@@ -16,17 +16,14 @@ enters. The jerk is the largest |a(t + dt) - a(t)| / dt of any mass over the cro
 Writes section_6_5.csv and summary.json into OUT/section_6_5/.
 """
 
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from maglev_tools.lp_bound import crossing_bound  # noqa: E402
-from maglev_tools.records import Record, displacement, read_record  # noqa: E402
-from maglev_tools.runner import Case, crossing_window, run_cases  # noqa: E402
-from maglev_tools.studies import (MG1, Ground, Study, add_ground_options, last_mass, legend_below,  # noqa: E402
-                                  parser, progress, setup_matplotlib)
+from ..lp_bound import crossing_bound
+from ..records import Record, displacement, read_record
+from ..runner import Case, crossing_window, run_cases
+from ..studies import (MG1, Ground, Study, add_ground_options, default_record_path, last_mass, legend_below,
+                        parser, progress, setup_matplotlib)
 
 NAME = "section_6_5"
 A_MAX, DH, STEP = 0.5, 0.02, 0.005
@@ -49,7 +46,7 @@ def pulse_record(entry, lead, shift=0.0):
 PULSES = {"pulse 0.1 m": 0.0, "pulse 0.1 m ending at the entry": -1.0,
           "pulse 0.1 m ending 1 s before the entry": -2.0}
 # A second record (not the one the layer was tuned on) and the first mass's entry in it (s).
-EL_CENTRO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "IELC180.AT2")
+EL_CENTRO = default_record_path("IELC180.AT2")
 EL_CENTRO_ENTRY = 4.0
 
 

@@ -17,16 +17,13 @@ Writes zn_sweep.csv, table3.csv, fig07_control_error.png, fig08_last_mass_accele
 fig09_midspan_acceleration.png, zn_stability.png, summary.json into OUT/ziegler_nichols/.
 """
 
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from maglev_tools import paper  # noqa: E402
-from maglev_tools.runner import Case, crossing_window, run_cases  # noqa: E402
-from maglev_tools.studies import VEHICLES, Study, last_mass, parser, progress, setup_matplotlib  # noqa: E402
-from maglev_tools.variables import ModelVariables  # noqa: E402
+from .. import paper
+from ..runner import Case, crossing_window, run_cases
+from ..studies import VEHICLES, Study, last_mass, parser, progress, setup_matplotlib
+from ..variables import ModelVariables
 
 NAME = "ziegler_nichols"
 SPEED = 245 / 3.6

@@ -16,14 +16,11 @@ Writes tr06_histories.csv, tr06.csv, fig05_midspan_deflection.png, fig06_first_m
 summary.json into OUT/tr06/.
 """
 
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from maglev_tools.runner import Case, crossing_window, run_cases  # noqa: E402
-from maglev_tools.studies import Study, parser, progress, setup_matplotlib  # noqa: E402
+from ..runner import Case, crossing_window, run_cases
+from ..studies import Study, parser, progress, setup_matplotlib
 
 NAME = "tr06"
 G = 9.81

@@ -15,17 +15,14 @@ Writes constraints_sweep.csv, history_vres1.csv, failures.csv, the PNGs and summ
 OUT/constraints/.
 """
 
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from maglev_tools.runner import Case, run_cases  # noqa: E402
-from maglev_tools.variables import ModelVariables  # noqa: E402
-from maglev_tools.studies import (G, RESULT_HEADER, VEHICLES, Ground, Study, add_ground_options,  # noqa: E402
-                                  crossing_cases, failures, last_mass, legend_below, parser, progress, resonant_speeds,
-                                  result_rows, series, setup_matplotlib, speeds)
+from ..runner import Case, run_cases
+from ..variables import ModelVariables
+from ..studies import (G, RESULT_HEADER, VEHICLES, Ground, Study, add_ground_options,
+                        crossing_cases, failures, last_mass, legend_below, parser, progress, resonant_speeds,
+                        result_rows, series, setup_matplotlib, speeds)
 
 NAME = "constraints"
 A_MAX, DH = 0.5, 0.02

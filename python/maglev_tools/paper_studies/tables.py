@@ -12,15 +12,12 @@ eq. (36) vanishes for even n): omega_n^2 = (n pi / L)^2 [(n pi / L)^2 EI + T] / 
 Writes tables.csv, modes.csv, mode_types.png, summary.json into OUT/tables/.
 """
 
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from maglev_tools import paper  # noqa: E402
-from maglev_tools.runner import Case, FmuInstance  # noqa: E402
-from maglev_tools.studies import Study, parser, setup_matplotlib  # noqa: E402
+from .. import paper
+from ..runner import Case, FmuInstance
+from ..studies import Study, parser, setup_matplotlib
 
 NAME = "tables"
 

@@ -19,18 +19,14 @@ Writes rail_seeds.csv (one row per config, speed and seed or "smooth") and summa
 config and speed: smooth value, median, min, max over the seeds) into OUT/rail_seeds/.
 """
 
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from converged import rail_sigma  # noqa: E402
-from maglev_tools.runner import Case, calculated_parameters, run_cases  # noqa: E402
-from maglev_tools.studies import (MG1, Ground, Study, add_ground_options, failures, parser, progress,  # noqa: E402
-                                  resonant_speeds)
-from maglev_tools.variables import ModelVariables  # noqa: E402
+from .converged import rail_sigma
+from ..runner import Case, calculated_parameters, run_cases
+from ..studies import (MG1, Ground, Study, add_ground_options, failures, parser, progress,
+                        resonant_speeds)
+from ..variables import ModelVariables
 
 NAME = "rail_seeds"
 SPEEDS_KMH = [150.0, 218.0, 300.0]

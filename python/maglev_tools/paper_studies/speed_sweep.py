@@ -10,16 +10,13 @@ Writes speed_sweep.csv, fig11_profiles.csv, fig10_av_max.png, fig11_ab_max.png, 
 into OUT/speed_sweep/.
 """
 
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from maglev_tools.runner import run_cases  # noqa: E402
-from maglev_tools.studies import (RESULT_HEADER, VEHICLES, Study, crossing_cases, failures, parser,  # noqa: E402
-                                  profile, progress, resonant_speeds, result_rows, series, setup_matplotlib, speeds,
-                                  stations)
+from ..runner import run_cases
+from ..studies import (RESULT_HEADER, VEHICLES, Study, crossing_cases, failures, parser,
+                        profile, progress, resonant_speeds, result_rows, series, setup_matplotlib, speeds,
+                        stations)
 
 NAME = "speed_sweep"
 CONFIGS = {"smooth": ({}, False), "irregular rail": ({"track.irregularity": True, "track.seed": 1}, False)}

@@ -1,13 +1,11 @@
 """Writes OUT/REPORT.md from the studies' summary.json files: every number the paper states
-beside the FMU's, and where and why they differ. Usage: python examples/studies/report.py --out DIR"""
+beside the FMU's, and where and why they differ. Usage: maglev-bridge study report --out DIR"""
 
 import argparse
 import json
 import os
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from maglev_tools import paper  # noqa: E402
+from .. import paper
 
 G = 9.81
 
@@ -106,7 +104,7 @@ def write_report(out):
     quick = any(v and v.get("quick") for v in s.values())
     md = ["# Yau's paper regenerated from MaglevBridge.fmu\n",
           f"Every number below comes from `MaglevBridge.fmu` (GUID `{any_summary.get('fmu_guid', '?')}`) run through "
-          "fmpy by the scripts of `examples/studies/`; the CSV files beside each figure carry their provenance in "
+          "fmpy by the scripts of `maglev_tools.paper_studies` (`maglev-bridge study NAME`); the CSV files beside each figure carry their provenance in "
           "their `#` header. The paper's values are those its text and tables state (its figures are not "
           "available as data, so curve shapes are compared in words)."
           + (" **This is a --quick run (a few speeds only).**" if quick else "") + "\n"]
@@ -386,8 +384,9 @@ def write_report(out):
     t = s["rail_seeds"]
     if t:
         md.append(rail_seeds_section(t))
-    md.append("## How to regenerate\n\n```sh\nsource scripts/python-env.sh\npython examples/studies/run_all.py "
-              "--out out/studies      # add --quick for the CI subset\n```\n")
+    md.append("## How to regenerate\n\n```sh\nmaglev-bridge study all --out out/studies      # add --quick for the CI "
+              "subset\n```\n\n(`pip install maglev-bridge[plots]`; in a checkout `source scripts/python-env.sh` and "
+              "`python examples/studies/run_all.py` do the same.)\n")
     path = os.path.join(out, "REPORT.md")
     with open(path, "w", encoding="utf-8") as fh:
         fh.write("\n".join(md))
