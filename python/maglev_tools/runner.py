@@ -46,6 +46,7 @@ CROSSING_START, CROSSING_END = "train.crossingStart", "train.crossingEnd"
 ENTRY_TIME = "train.entryTime"
 CALCULATED_CACHE_SIZE = 4096  # parameter sets whose calculated parameters an instance remembers
 LOG_LINES = 20  # warnings and errors an instance keeps of one run (FmuInstance.log)
+LOG_CATEGORIES = ("logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal")
 # The FMU's log line when a gap closes (SolverError::GapClosed): mass (1-based), time, gap.
 _CONTACT = re.compile(r"mass (\d+) touched the guideway at t = ([-+0-9.eE]+) s \(gap ([-+0-9.eE]+) m\)")
 
@@ -149,6 +150,8 @@ class FmuInstance:
 
         self._callbacks = _logging_callbacks(keep)
         self.slave.instantiate(callbacks=self._callbacks)
+        # The FMU logs only errors unless asked: a discarded step's reason (a closed gap) too.
+        self.slave.setDebugLogging(True, list(LOG_CATEGORIES))
         self._fresh = True
         self._calculated = {}  # parameter set -> calculated parameters
 

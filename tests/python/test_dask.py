@@ -181,9 +181,14 @@ def test_failing_cases_are_recorded_and_the_study_goes_on(fmu, client, tmp_path)
     assert summary.completed == 6
     rows = {(r["label"], r["scale"]): r for r in sweep_parquet.read_results(out).to_pylist()}
     assert rows[("ok", 1.0)]["status"] == "ok"
-    violent = rows[("ok", 60.0)]  # the gap closes: fmi2Discard at the last accepted step
-    assert violent["status"] == "discard" and 0.0 < violent["failed_at"] < 3.5
+    violent = rows[("ok", 60.0)]  # the gap closes: fmi2Discard at the last accepted step, a contact
+    assert violent["status"] == "contact" and 0.0 < violent["failed_at"] < 3.5
     assert "discard" in violent["message"] and violent["gap_band_exceeded"] is True
+    assert "touched the guideway" in violent["message"] and 1 <= violent["contact_mass"] <= 8
+    # The contact lies inside the step the FMU refused, at the mass's place on the span then.
+    assert violent["failed_at"] < violent["contact_time"] <= violent["failed_at"] + violent["step"]
+    assert violent["contact_gap"] <= 0.0 and 0.0 <= violent["contact_position"] <= 80.0
+    assert rows[("ok", 1.0)]["contact_time"] is None
     for scale in (1.0, 60.0):
         bad = rows[("h0 below its min", scale)]  # fmi2Error on fmi2SetReal
         assert bad["status"] == "error" and "fmi2SetReal" in bad["message"]
@@ -202,7 +207,7 @@ def test_failing_cases_are_recorded_and_the_study_goes_on(fmu, client, tmp_path)
     again = study_file(tmp_path, "failing", body)
     assert sweep_client.run_study(again, out, client=client, progress=False, log=quiet).submitted == 0
     retried = sweep_client.run_study(again, out, client=client, progress=False, log=quiet, retry_failed=True)
-    assert retried.submitted == 5 and retried.statuses == {"discard": 1, "error": 4}
+    assert retried.submitted == 5 and retried.statuses == {"contact": 1, "error": 4}
     table = sweep_parquet.read_results(out)
     assert table.num_rows == 6 and sorted(table.column("status").to_pylist()) == sorted(
         r["status"] for r in rows.values())
@@ -215,7 +220,7 @@ def test_the_cli_stopped_by_ctrl_c_resumes_and_plots(fmu, tmp_path):
                       batch=5)
     out = str(tmp_path / "out")
     env = {**os.environ, "MAGLEV_FMU": fmu}
-    cmd = [sys.executable, os.path.join(ROOT, "examples", "dask", "sweep.py"), path, "--out", out, "--workers", "2",
+    cmd = [sys.executable, "-m", "maglev_tools.cli", "sweep", path, "--out", out, "--workers", "2",
            "--dashboard", "none", "--no-progress"]
     # Ctrl-C as soon as the first batch is on disk (SIGINT restored: a background job may inherit it ignored).
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=str(tmp_path),
@@ -237,10 +242,10 @@ def test_the_cli_stopped_by_ctrl_c_resumes_and_plots(fmu, tmp_path):
     assert f"82 cases, {written} already in" in again.stdout and f"{82 - written} to run" in again.stdout
     raw = sweep_parquet.dataset(out).to_table(columns=["case_id"]).column("case_id").to_pylist()
     assert len(raw) == len(set(raw)) == 82  # every case once
-    plots = subprocess.run([sys.executable, os.path.join(ROOT, "examples", "dask", "plots.py"), out],
+    plots = subprocess.run([sys.executable, "-m", "maglev_tools.cli", "sweep-plots", out],
                            capture_output=True, text=True, timeout=120, env=env)
     assert plots.returncode == 0, plots.stderr[-3000:]
-    for name in ("peak_acceleration.png", "exceedance.png", "exceedance.csv"):
+    for name in ("peak_acceleration.png", "exceedance.png", "exceedance.csv", "contacts.csv"):
         assert os.path.getsize(os.path.join(out, name)) > 0
     shares = np.genfromtxt(os.path.join(out, "exceedance.csv"), delimiter=",", names=True, dtype=None,
                            encoding="utf-8")

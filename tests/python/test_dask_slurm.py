@@ -15,6 +15,8 @@ pytest.importorskip("dask_jobqueue")
 from maglev_tools.sweep import client as sweep_client, parquet as sweep_parquet, study as sweep_study  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+# The package on the node: installed in the venv, or (a source checkout) python/ on the path.
+PATH_EXPORT = [f"export PYTHONPATH={os.environ['PYTHONPATH']}"] if os.environ.get("PYTHONPATH") else []
 
 
 def test_the_slurm_job_script_starts_workers_that_run_a_study(fmu, tmp_path):
@@ -27,13 +29,13 @@ def test_the_slurm_job_script_starts_workers_that_run_a_study(fmu, tmp_path):
         cores=2, processes=2, memory="4GB",  # per job: 2 single-threaded worker processes
         walltime="00:10:00",
         local_directory="$TMPDIR",
-        job_script_prologue=[f"source {venv}/bin/activate", f"export PYTHONPATH={ROOT}/python"],
+        job_script_prologue=[f"source {venv}/bin/activate"] + PATH_EXPORT,
         scheduler_options={"host": "127.0.0.1", "dashboard_address": None},
     )
     try:
         script = cluster.job_script()
         for line in ["#SBATCH -p compute", "#SBATCH -A my-project", "#SBATCH --cpus-per-task=2",
-                     "#SBATCH -t 00:10:00", f"export PYTHONPATH={ROOT}/python"]:
+                     "#SBATCH -t 00:10:00", f"source {venv}/bin/activate"] + PATH_EXPORT:
             assert line in script, script
         assert "--nworkers 2" in script and "--nthreads 1" in script and "tcp://127.0.0.1:" in script
         job = tmp_path / "job.sh"

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
+from maglev_tools import fmu_path
 from maglev_tools.records import fmpy_input
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -16,11 +17,11 @@ STEP = 0.005
 
 
 def fmi2_path(model):
-    return os.path.join(ROOT, "target", "fmu", f"{model}.fmu")
+    return fmu_path(model, "2.0")
 
 
 def fmi3_path(model):
-    path = os.path.join(ROOT, "target", "fmu", "fmi3", f"{model}.fmu")
+    path = fmu_path(model, "3.0", must_exist=False)
     assert os.path.exists(path), f"{path} is missing: run `cargo run --release -p fmu_build`"
     return path
 

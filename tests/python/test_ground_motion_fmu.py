@@ -35,7 +35,7 @@ def _instance(path, name, start_values=None, start=0.0):
 
 
 def test_ground_motion_plays_back_the_integrated_record_with_the_lag():
-    fmu = os.path.join(ROOT, "target", "fmu", "GroundMotion.fmu")
+    fmu = fmu_path("GroundMotion", "2.0")
     slave, vr, unzipped = _instance(fmu, "ground")
     try:
         record = displacement(read_at2(os.path.join(ROOT, "data", "TAP017-E.AT2")))
@@ -68,8 +68,8 @@ def test_ground_motion_driving_maglev_bridge_equals_the_direct_run():
     """A two-FMU master loop (outputs to inputs with their first derivatives) against the direct
     run that feeds the same record as MaglevBridge's input: equal to rounding, because both
     give MaglevBridge the same piecewise-linear tower motion."""
-    ground_fmu = os.path.join(ROOT, "target", "fmu", "GroundMotion.fmu")
-    bridge_fmu = os.path.join(ROOT, "target", "fmu", "MaglevBridge.fmu")
+    ground_fmu = fmu_path("GroundMotion", "2.0")
+    bridge_fmu = fmu_path("MaglevBridge", "2.0")
     start, stop = 38.0, 46.5
     params = {"ground.rightFromLag": False, "train.entryTime": 42.5}
     ground, gvr, gdir = _instance(ground_fmu, "ground", start=start)

@@ -13,12 +13,11 @@ from maglev_tools.provenance import read_csv_header
 from maglev_tools.runner import Case, FmuInstance, run_cases
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "examples", "studies"))
 
 
 @pytest.fixture(scope="module")
 def studies(fmu, tmp_path_factory):
-    import run_all
+    from maglev_tools.paper_studies import run_all
 
     out = tmp_path_factory.mktemp("studies")
     run_all.main(["--out", str(out), "--quick", "--no-progress", "--fmu", fmu])

@@ -298,6 +298,9 @@ def run_study(study, out, client=None, scheduler=None, workers=2, threads=1, pro
     log(f"study {study.name}: {summary.completed} cases in {summary.seconds:.1f} s "
         f"({summary.throughput:.1f} crossings/s)" + (f", not ok: {failed}" if failed else "")
         + (" - interrupted, rerun to resume" if summary.interrupted else ""))
+    if summary.statuses.get("contact"):
+        log(f"  contact: {summary.statuses['contact']} crossings ended with a magnet on the guideway (a gap "
+            f"closed); their time, mass and position are the contact_* columns (sweep-plots: contacts.csv)")
     return summary
 
 

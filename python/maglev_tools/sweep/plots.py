@@ -5,15 +5,18 @@
 peak_acceleration.png   train.maxAcceleration against speed, one curve per record x scale
                         (x configuration label when there are several): the mean over the other
                         axes (irregularity seeds, ...) with their range shaded; the 0.05 g ride
-                        limit dashed. Discarded crossings are left out of the curve and marked x
-                        along the bottom. Colour: record x scale; line style: configuration.
+                        limit dashed. Crossings that ended in contact (a gap closed) are left
+                        out of the curve and marked with a triangle along the bottom, other
+                        discarded ones with x. Colour: record x scale; line style: configuration.
 exceedance.png          fragility-style: the share of crossings that leave the gap band
                         [h0 - dh, h0 + dh] and that exceed the 0.05 g ride limit, against the
                         peak ground acceleration of the scaled record (one curve per speed) when
                         the study has several intensities, else against speed (one curve per
-                        record). A discarded crossing (gap closed) counts as exceeding both;
-                        cases that did not run (status error) are left out.
+                        record). A contact (gap closed) or a discarded crossing counts as
+                        exceeding both; cases that did not run (status error) are left out.
 exceedance.csv          the numbers of exceedance.png.
+contacts.csv            every crossing that ended in contact: its case, when (s), which mass,
+                        where on the span (m), the gap reached, the FMU's logged reason.
 """
 
 import argparse
@@ -46,12 +49,14 @@ def peak_acceleration(plt, rows, path):
         pick = [i for i in range(len(rows["status"])) if (rows["record"][i], rows["scale"][i], rows["label"][i])
                 == (record, scale, label)]
         speeds = sorted(set(rows["speed_kmh"][i] for i in pick))
-        mean, low, high, lost = [], [], [], []
+        mean, low, high, lost, touched = [], [], [], [], []
         for v in speeds:
             a = [rows["train.maxAcceleration"][i] for i in pick
                  if rows["speed_kmh"][i] == v and rows["status"][i] == "ok"]
             if any(rows["speed_kmh"][i] == v and rows["status"][i] == "discard" for i in pick):
                 lost.append(v)
+            if any(rows["speed_kmh"][i] == v and rows["status"][i] == "contact" for i in pick):
+                touched.append(v)
             mean.append(np.mean(a) if a else np.nan)
             low.append(np.min(a) if a else np.nan)
             high.append(np.max(a) if a else np.nan)
@@ -65,10 +70,13 @@ def peak_acceleration(plt, rows, path):
             ax.fill_between(speeds, low, high, color=color, alpha=0.15, lw=0)
         if lost:  # along the bottom of the axes
             ax.plot(lost, [0.02] * len(lost), "x", color=color, ms=7, transform=ax.get_xaxis_transform())
+        if touched:
+            ax.plot(touched, [0.05] * len(touched), "v", color=color, ms=6, transform=ax.get_xaxis_transform())
     ax.axhline(RIDE_LIMIT, color="k", ls="--", lw=0.8, label="0.05 g ride limit")
     ax.set_xlabel("speed (km/h)")
     ax.set_ylabel("peak vehicle acceleration (m/s$^2$)")
-    ax.set_title("Peak acceleration against speed (x at the bottom: discarded crossings)")
+    ax.set_title("Peak acceleration against speed (at the bottom: \u25bc contact, a gap closed; x other discards)",
+                 fontsize=8)
     ax.legend(ncol=2, fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -76,7 +84,7 @@ def peak_acceleration(plt, rows, path):
 
 
 def exceedance(plt, rows, path, csv_path):
-    ran = [i for i in range(len(rows["status"])) if rows["status"][i] in ("ok", "discard")]
+    ran = [i for i in range(len(rows["status"])) if rows["status"][i] in ("ok", "contact", "discard")]
     pga = sorted(set(round(rows["record_pga_g"][i], 6) for i in ran))
     by_intensity = len(pga) > 1
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
@@ -119,7 +127,22 @@ def exceedance(plt, rows, path, csv_path):
         w.writerows(table)
 
 
-def main(argv=None):
+CONTACT_COLUMNS = ["case_id", "label", "record", "scale", "seed", "speed_kmh", "contact_time", "contact_mass",
+                   "contact_position", "contact_gap", "message"]
+
+
+def contacts(table, csv_path) -> int:
+    """Writes contacts.csv, one line per crossing that ended in contact; returns how many."""
+    rows = [r for r in table.to_pylist() if r.get("status") == "contact"]
+    with open(csv_path, "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(CONTACT_COLUMNS)
+        w.writerows([[r.get(c) for c in CONTACT_COLUMNS] for r in rows])
+    return len(rows)
+
+
+def main(argv=None) -> int:
+    """The command line (`maglev-bridge sweep-plots`, examples/dask/plots.py); returns the exit code."""
     p = argparse.ArgumentParser(prog="maglev-bridge sweep-plots", description=__doc__.splitlines()[0])
     p.add_argument("out", help="the study's output folder")
     p.add_argument("--to", default=None, help="folder for the figures (default OUT)")
@@ -143,8 +166,10 @@ def main(argv=None):
     os.makedirs(folder, exist_ok=True)
     peak_acceleration(plt, rows, os.path.join(folder, "peak_acceleration.png"))
     exceedance(plt, rows, os.path.join(folder, "exceedance.png"), os.path.join(folder, "exceedance.csv"))
+    touched = contacts(table, os.path.join(folder, "contacts.csv"))
     counts = {s: rows["status"].count(s) for s in sorted(set(rows["status"]))}
-    print(f"{table.num_rows} cases {counts}: peak_acceleration.png, exceedance.png, exceedance.csv in {folder}")
+    print(f"{table.num_rows} cases {counts}, {touched} in contact (a gap closed): peak_acceleration.png, "
+          f"exceedance.png, exceedance.csv, contacts.csv in {folder}")
     return 0
 
 
