@@ -120,4 +120,4 @@ def test_the_demo_command_writes_the_figures_and_summary(tmp_path):
     for name in ("demo_histories.png", "demo_beam.png", "demo_summary.csv"):
         assert os.path.getsize(tmp_path / "demo" / name) > 0
     rows = (tmp_path / "demo" / "demo_summary.csv").read_text().splitlines()
-    assert len(rows) == 6 and rows[2].startswith("smooth, no ground motion")
+    assert len(rows) == 6 and rows[2].startswith('"smooth, no ground motion"')
