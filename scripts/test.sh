@@ -3,7 +3,8 @@
 # packaged FMU through the `fmi` crate), the FMUs of every platform compared bit for bit
 # (Windows under wine, aarch64 Linux under qemu) and the fmpy suite. Installs what it needs:
 # Debian's libclang-dev (the `fmi` crate's bindgen), the cross toolchains
-# (scripts/install-cross.sh) and a pinned Python virtual environment in .venv.
+# (scripts/install-cross.sh) and a pinned Python virtual environment in .venv; the fmpy suite runs
+# against the wheel of scripts/wheel.sh installed in a new virtual environment.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # The `fmi` crate's bindgen loads libclang.so, which only the -dev package provides (a machine
@@ -27,6 +28,8 @@ for fmu in target/fmu/fmi3/MaglevBridge.fmu target/fmu/fmi3/GroundMotion.fmu; do
     fmpy validate "$fmu"
     fmutool -input "$fmu" -check
 done
+# The Python package users install, with these FMUs inside (packed, not built again).
+bash scripts/wheel.sh --no-build
 # fmuCheck has no package and needs the internet to build: run when a built one is named
 # (tools/fmucheck/README.md).
 if [ -n "${FMUCHECK:-}" ]; then
@@ -63,4 +66,16 @@ for target_runs in call_sequence:2000 ground_motion_sequence:2000 fmi3_sequence:
     grep -v '^#[0-9]\|^\s*NEW_FUNC' "$scratch/log" | tail -n 7
     rm -rf "$scratch"
 done
-python -m pytest -q tests/python
+# The fmpy suite against the installed wheel, in a new virtual environment outside the checkout,
+# so that a file missing from the package fails it. Its other packages are .venv's (the pins of
+# requirements.txt, through a .pth file: nothing is installed twice); --no-index proves that the
+# wheel's dependency ranges admit those pins.
+root=$(pwd)
+suite=$(mktemp -d)
+python -m venv "$suite/venv"
+purelib() { "$1" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])'; }
+purelib python > "$(purelib "$suite/venv/bin/python")/maglev-bridge-pins.pth"
+"$suite/venv/bin/pip" install --quiet --disable-pip-version-check --no-index dist/maglev_bridge-*-py3-none-any.whl
+(cd "$suite" && MAGLEV_INSTALLED=1 PATH="$suite/venv/bin:$PATH" "$suite/venv/bin/python" -m pytest -q \
+    -c "$root/pytest.ini" --rootdir "$root" "$root/tests/python")
+rm -rf "$suite"

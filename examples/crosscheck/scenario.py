@@ -28,7 +28,10 @@ import sys
 import numpy as np
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "python"))
+try:
+    import maglev_tools  # noqa: F401 - the installed package, when there is one
+except ImportError:
+    sys.path.insert(0, os.path.join(ROOT, "python"))
 
 from maglev_tools.records import displacement, read_at2  # noqa: E402
 

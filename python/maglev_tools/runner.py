@@ -75,6 +75,11 @@ class Case:
     history_every: int = 1  # record histories every n communication steps
     tag: dict = field(default_factory=dict)  # carried into the Result (e.g. speed, vehicle)
     input_derivatives: bool = True  # send each step's input slope (False: inputs held over a step)
+    # Step to the grid's next point exactly, as fmpy.simulate_fmu does (its step sizes differ
+    # from `step` in the last bits), instead of by `step` itself (the studies' runs). The two
+    # differ by rounding in the master's clock, which the wave-passage lag and the predictive
+    # layer carry into the fourth digit of some maxima: each keeps its own.
+    fmpy_steps: bool = False
 
     def stop_time(self, fmu):
         """`stop`, else train.crossingEnd + `tail` as `fmu` (an FmuInstance) computes it."""
@@ -277,9 +282,9 @@ class FmuInstance:
                 s.setReal(refs, [d[i] for d, _ in inputs])
                 if case.input_derivatives:
                     s.setRealInputDerivatives(refs, order, [r[i] for _, r in inputs])
+            size = (grid[i + 1] - t) if case.fmpy_steps else h
             try:
-                # To the grid's next point exactly, as fmpy steps: no drift of the master's clock.
-                s.doStep(currentCommunicationPoint=t, communicationStepSize=grid[i + 1] - t)
+                s.doStep(currentCommunicationPoint=t, communicationStepSize=size)
             except FMICallException as e:
                 status, message = ("discard" if e.status == 2 else "error"), str(e)
                 try:

@@ -126,7 +126,7 @@ def simulate(start_values: Optional[Mapping[str, Union[float, int, bool]]] = Non
         recorder = Recorder(fmu=instance.slave, modelDescription=instance.description, variableNames=names,
                             interval=output_interval)
         case = Case(values, start=start_time, stop=stop_time, step=output_interval, ground=left, ground_right=right,
-                    input_derivatives=input_derivatives)
+                    input_derivatives=input_derivatives, fmpy_steps=True)
         result = instance.run(case, sample=recorder.sample)
         history = recorder.result()
     if not result.ok:

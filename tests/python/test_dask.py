@@ -250,3 +250,28 @@ def test_the_cli_stopped_by_ctrl_c_resumes_and_plots(fmu, tmp_path):
     shares = np.genfromtxt(os.path.join(out, "exceedance.csv"), delimiter=",", names=True, dtype=None,
                            encoding="utf-8")
     assert len(shares) == 2 * 41 * 2  # 2 limits x 41 speeds x 2 intensities
+
+
+def test_a_cluster_of_another_version_is_refused_before_any_case(fmu, client, tmp_path, monkeypatch):
+    # The client's version as another release would have it: the scheduler (in this process) and
+    # both workers import maglev_tools of this one, so the check names all three.
+    monkeypatch.setattr(sweep_client, "__version__", "0.0.0-other")
+    path = study_file(tmp_path, "refused", "[grid]\nspeed_kmh = [150, 200]\n")
+    ran = []
+    with pytest.raises(sweep_client.ClusterError) as refused:
+        sweep_client.run_study(path, str(tmp_path / "out"), client=client, progress=False, log=quiet,
+                               on_row=ran.append)
+    message = str(refused.value)
+    print(message)
+    assert "nothing was submitted" in message and message.count("the client has 0.0.0-other") == 3
+    assert "scheduler tcp://" in message and message.count("worker tcp://") == 2 and not ran
+    assert sweep_parquet.part_files(str(tmp_path / "out")) == []
+
+
+def test_the_cluster_check_opens_the_fmu_on_every_worker(fmu, client):
+    model = sweep_cases.Model(fmu)
+    blob = client.scatter(sweep_worker.FmuBlob(os.path.basename(fmu), model.data, model.sha256), broadcast=True,
+                          hash=False)
+    opened = sweep_client.check_cluster(client, blob)
+    assert sorted(opened) == sorted(client.scheduler_info(n_workers=-1)["workers"]) and len(opened) == 2
+    assert set(opened.values()) == {"binaries/linux64"}

@@ -151,7 +151,10 @@ def test_a_discarded_step_is_recorded_not_raised(fmu):
                  "control.Ki": 0.0, "control.Kd": 0.0}, stop=12.0)
     with FmuInstance(fmu) as instance:
         result = instance.run(case)
-        assert result.status == "discard" and 0.5 < result.failed_at < 12.0
+        # The gap closed: a contact, with the mass, its place and the FMU's reason.
+        assert result.status == "contact" and 0.5 < result.failed_at < 12.0
+        assert result.contact.mass >= 1 and result.contact.gap <= 0 and "touched the guideway" in result.message
+        assert result.failed_at < result.contact.time <= result.failed_at + 0.005 + 1e-12
         again = instance.run(Case({"train.speed": 60.0, "train.entryTime": 0.3}, stop=1.0))
         assert again.ok
 

@@ -226,7 +226,7 @@ def main(argv=None):
                     label=f"{name}: linearised, largest Re(s)")
         bad = [r.tag["Kp"] for r in runs if not r.ok]
         if bad:
-            ax.semilogx(bad, [0] * len(bad), "x", color=line.get_color(), label=f"{name}: discarded (gap closed)")
+            ax.semilogx(bad, [0] * len(bad), "x", color=line.get_color(), label=f"{name}: contact (gap closed)")
     ax.axhline(0, color="k", lw=0.6)
     ax.set_ylim(-3, 1.5)
     ax.set_xlabel("Kp (V m/A), Ki = Kd = 0")
