@@ -70,22 +70,38 @@ def fmu(argv: List[str]) -> int:
     return 0
 
 
+# The extra that brings each optional module (pyproject.toml's optional-dependencies).
+EXTRAS = {"matplotlib": "plots", "scipy": "plots", "dask": "dask", "distributed": "dask", "pyarrow": "dask",
+          "bokeh": "dask", "libcosimpy": "cosim"}
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     """Entry point of the console script; returns the exit code."""
     argv = list(sys.argv[1:] if argv is None else argv)
     args = _top_parser().parse_args(argv)
-    rest = args.arguments
-    if args.command == "demo":
+    try:
+        return _run(args.command, args.arguments)
+    except ModuleNotFoundError as e:
+        top = (e.name or "").split(".")[0]
+        if top not in EXTRAS:
+            raise
+        print(f"maglev-bridge {args.command}: needs {top}, in the package's [{EXTRAS[top]}] extra: "
+              f"pip install \"maglev-bridge[{EXTRAS[top]}]\" (or the wheel with [{EXTRAS[top]}])", file=sys.stderr)
+        return 1
+
+
+def _run(command: str, rest: List[str]) -> int:
+    if command == "demo":
         from .demo import main as demo
 
         return demo(rest)
-    if args.command == "study":
+    if command == "study":
         return study(rest)
-    if args.command == "sweep":
+    if command == "sweep":
         from .sweep.cli import main as sweep
 
         return sweep(rest)
-    if args.command == "sweep-plots":
+    if command == "sweep-plots":
         from .sweep.plots import main as plots
 
         return plots(rest)

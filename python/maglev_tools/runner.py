@@ -24,6 +24,7 @@ t0 (only the tower separation d_xL - d_x0 loads the bridge).
 
 import atexit
 from dataclasses import dataclass, field
+import itertools
 import os
 import re
 import shutil
@@ -142,9 +143,10 @@ class FmuInstance:
         self.model_variables = ModelVariables(self.unzipdir)
         self.description = self.model_variables.description
         self.variables = self.model_variables.variables
+        self.name = f"{name}#{next(_INSTANCE_NUMBERS)}"  # unique: the shared logger routes by it
         self.slave = FMU2Slave(guid=self.description.guid, unzipDirectory=self.unzipdir,
                                modelIdentifier=self.description.coSimulation.modelIdentifier,
-                               instanceName=name)
+                               instanceName=self.name)
         self.log = []
 
         def keep(status, category, message):
@@ -153,8 +155,9 @@ class FmuInstance:
             if logger is not None:
                 logger(status, category, message)
 
-        self._callbacks = _logging_callbacks(keep)
-        self.slave.instantiate(callbacks=self._callbacks)
+        with _LOGGERS_LOCK:
+            _LOGGERS[self.name] = keep
+        self.slave.instantiate(callbacks=_shared_callbacks())
         # The FMU logs only errors unless asked: a discarded step's reason (a closed gap) too.
         self.slave.setDebugLogging(True, list(LOG_CATEGORIES))
         self._fresh = True
@@ -345,6 +348,8 @@ class FmuInstance:
         except Exception:  # noqa: BLE001 - terminate after a discard may be refused; free anyway
             pass
         self.slave.freeInstance()
+        with _LOGGERS_LOCK:
+            _LOGGERS.pop(self.name, None)
         if self._own_dir:
             shutil.rmtree(self.unzipdir, ignore_errors=True)
 
@@ -403,22 +408,48 @@ def _with_log(message: str, log) -> str:
     return "; ".join(lines)[:2000]
 
 
-def _logging_callbacks(logger):
-    """fmi2CallbackFunctions whose logger calls logger(status, category, message); fmpy's
-    native proxy formats the variadic message first."""
+# fmpy's native logger proxy (it formats the variadic message) keeps one logger for the whole
+# process, the last one given to it: so the process has one, kept alive for its life, that hands
+# each message to the FmuInstance whose instance name it carries (and any other FMU's to fmpy's
+# printer, as fmpy's own default callbacks would). A logger per instance would leave the proxy
+# pointing at a freed callback once that instance is gone.
+_LOGGERS = {}  # instance name -> logger(status, category, message) of a live FmuInstance
+_LOGGERS_LOCK = threading.Lock()
+_INSTANCE_NUMBERS = itertools.count(1)
+_SHARED = []  # [fmi2CallbackFunctions], made once
+
+
+def _shared_callbacks():
+    """The process's fmi2CallbackFunctions for FmuInstance (see above), made on first use."""
+    with _LOGGERS_LOCK:
+        if not _SHARED:
+            _SHARED.append(_routing_callbacks())
+        return _SHARED[0]
+
+
+def _route(component, instance_name, status, category, message):
+    try:
+        name = (instance_name or b"").decode("utf-8", "replace")
+        with _LOGGERS_LOCK:
+            logger = _LOGGERS.get(name)
+        if logger is None:
+            from fmpy.fmi1 import printLogMessage
+
+            printLogMessage(component, instance_name, status, category, message)
+            return
+        logger(int(status), (category or b"").decode("utf-8", "replace"), (message or b"").decode("utf-8", "replace"))
+    except Exception:  # noqa: BLE001 - never let a Python error cross the C boundary
+        pass
+
+
+def _routing_callbacks():
+    """fmi2CallbackFunctions whose logger is `_route`, behind fmpy's native proxy."""
     from fmpy import calloc, free
     from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
                            fmi2CallbackLoggerTYPE)
 
-    def log(component, instance_name, status, category, message):
-        try:
-            logger(int(status), (category or b"").decode("utf-8", "replace"),
-                   (message or b"").decode("utf-8", "replace"))
-        except Exception:  # noqa: BLE001 - never let a Python error cross the C boundary
-            pass
-
     callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(log)
+    callbacks.logger = fmi2CallbackLoggerTYPE(_route)  # the structure keeps the ctypes callback alive
     callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     try:

@@ -7,6 +7,7 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
+from maglev_tools import fmu_path
 from maglev_tools.records import displacement, fmpy_input, read_at2  # noqa: F401
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))

@@ -4,7 +4,6 @@ amplification, the constraint band held)."""
 
 import json
 import os
-import sys
 
 import numpy as np
 import pytest
