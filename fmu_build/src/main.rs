@@ -359,3 +359,45 @@ fn main() -> ExitCode {
     }
     ExitCode::SUCCESS
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::error::ErrorKind;
+
+    fn parsed(args: &[&str]) -> Result<Options, clap::Error> {
+        let cli = Cli::try_parse_from(std::iter::once("fmu_build").chain(args.iter().copied()))?;
+        Ok(options(cli, Path::new("/workspace")).expect("the host is a known platform"))
+    }
+
+    #[test]
+    fn help_and_a_wrong_option_show_the_usage() {
+        let help = parsed(&["--help"]).err().expect("--help stops with the help text");
+        assert_eq!(help.kind(), ErrorKind::DisplayHelp);
+        assert!(help.to_string().contains("Usage: fmu_build [OPTIONS]"));
+        assert!(help.to_string().contains("--platforms <LIST>"));
+        let wrong = parsed(&["--bogus"]).err().expect("an unknown option is refused");
+        assert_eq!((wrong.kind(), wrong.exit_code()), (ErrorKind::UnknownArgument, 2));
+        let text = wrong.render().to_string();
+        assert!(text.contains("'--bogus'") && text.contains("Usage: fmu_build [OPTIONS]"), "{text}");
+        let typo = parsed(&["--slot", "16"]).err().expect("a misspelt option is refused");
+        assert!(typo.render().to_string().contains("a similar argument exists: '--slots'"));
+        let small = parsed(&["--slots", "1"]).err().expect("one slot is too few");
+        assert_eq!(small.kind(), ErrorKind::ValueValidation);
+    }
+
+    #[test]
+    fn a_slots_build_writes_only_the_models_with_slots() {
+        let products =
+            |o: &Options| PRODUCTS.iter().filter(|p| o.builds(p)).map(|p| p.identifier).collect::<Vec<_>>();
+        let default = parsed(&[]).unwrap();
+        assert_eq!(products(&default), ["MaglevBridge", "GroundMotion"]);
+        assert_eq!(default.out, Path::new("/workspace/target/fmu"));
+        let slots = parsed(&["--slots", "16"]).unwrap();
+        assert_eq!((products(&slots), slots.slots), (vec!["MaglevBridge"], 16));
+        let bench = parsed(&["--bench", "--platforms", "linux64,aarch64-linux", "--out", "x"]).unwrap();
+        assert_eq!(products(&bench), ["MaglevBridge", "GroundMotion", "NullOutputs"]);
+        assert_eq!(bench.platforms.len(), 2);
+        assert_eq!(bench.out, Path::new("x"));
+    }
+}
