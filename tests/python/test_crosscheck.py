@@ -24,7 +24,9 @@ FMUS = [S.BRIDGE_FMU, S.GROUND_FMU]
 
 
 def _bin(name):
-    return os.path.join(os.path.dirname(sys.executable), name)
+    """The tool beside this Python, else the one on PATH (a suite venv that shares .venv's packages)."""
+    beside = os.path.join(os.path.dirname(sys.executable), name)
+    return beside if os.path.exists(beside) else shutil.which(name)
 
 
 @pytest.mark.parametrize("fmu", FMUS, ids=os.path.basename)

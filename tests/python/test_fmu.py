@@ -12,6 +12,7 @@ from fmpy.fmi2 import FMU2Slave
 from maglev_tools.records import Record, fmpy_input
 from maglev_tools.studies import RECORD_ENTRY_TIME
 
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 STEP = 0.005
 
 
@@ -197,7 +198,7 @@ def test_more_masses_than_slots_is_refused_at_initialization(unpacked):
 
 def test_a_sixteen_slot_build_carries_eight_cars(fmu):
     """`fmu_build --slots 16` (scripts/test.sh builds it) for a train of 8 cars x 2 masses."""
-    long_fmu = os.path.join(os.path.dirname(fmu), "MaglevBridge-16.fmu")
+    long_fmu = os.path.join(ROOT, "target", "fmu", "MaglevBridge-16.fmu")  # a build, not in the package
     assert os.path.exists(long_fmu), f"{long_fmu} is missing: run `cargo run --release -p fmu_build -- --slots 16`"
     out = subprocess.run(["fmpy", "validate", long_fmu], capture_output=True, text=True)
     assert out.returncode == 0 and "No problems found" in out.stdout, out.stdout + out.stderr
