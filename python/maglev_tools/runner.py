@@ -310,7 +310,7 @@ class FmuInstance:
             values = {}  # fmi2Error / fmi2Fatal: the FMU need not answer any more
         contact = None
         if status == "discard":
-            contact = self._contact(case, failed_at)
+            contact = self._contact(failed_at)
             if contact is not None:
                 status = "contact"
         if status != "ok":
@@ -325,7 +325,7 @@ class FmuInstance:
         return Result(tag=dict(case.tag), status=status, values=values, histories=histories, message=message,
                       failed_at=failed_at, seconds=_time.perf_counter() - began, contact=contact)
 
-    def _contact(self, case: Case, failed_at: float):
+    def _contact(self, failed_at: float):
         """The Contact of a discarded step whose logged reason is a closed gap, else None. The
         mass's position is read at the last accepted time and moved on at the train's speed."""
         for line in self.log:
