@@ -41,7 +41,8 @@ def study(argv: List[str]) -> int:
     args = p.parse_args(argv)
     module = study_module(args.name)
     sys.argv[0] = f"maglev-bridge study {args.name}"  # the study's own parser names itself by it
-    return module.main(args.options) or 0
+    module.main(args.options)  # a study's main returns its summary, not an exit code
+    return 0
 
 
 def fmu(argv: List[str]) -> int:

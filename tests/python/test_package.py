@@ -114,6 +114,13 @@ def test_the_console_script_is_installed():
     assert out.returncode == 0 and out.stdout.strip() == fmu_path()
 
 
+def test_the_study_command_runs_a_study_and_exits_0(tmp_path):
+    out = subprocess.run(CLI + ["study", "tables", "--quick", "--no-progress", "--out", str(tmp_path)],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
+    assert (tmp_path / "tables" / "tables.csv").exists() and "v_res = " in out.stdout
+
+
 def test_the_demo_command_writes_the_figures_and_summary(tmp_path):
     out = subprocess.run(CLI + ["demo", str(tmp_path / "demo")], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-3000:]
