@@ -1,7 +1,8 @@
 //! Builds the project's FMUs into `target/fmu/`.
 //!
 //! `cargo run --release -p fmu_build` builds MaglevBridge.fmu with the default 8 vehicle slots.
-//! Options: `--slots N` (a build for longer trains, written as MaglevBridge-N.fmu),
+//! `--help` lists the options (clap): `--slots N` (a build for longer trains, written as
+//! MaglevBridge-N.fmu; only the models with slots are built),
 //! `--out DIR`, `--model-description` to rewrite the committed
 //! `modelDescription/modelDescription.xml` from the variable table, `--bench` to build the
 //! benchmark FMUs too (NullOutputs.fmu), and `--platforms all` (or a comma list of platform
@@ -22,6 +23,7 @@
 mod archive;
 mod documentation;
 
+use clap::Parser;
 use fmi2_export::model_description_xml;
 use fmi2_export::package::{fmu_files_for_platforms, PlatformLibrary};
 use fmu_build::platform::{unnamed_binaries_dir, Platform};
@@ -109,50 +111,87 @@ const PRODUCTS: &[Product] = &[
     },
 ];
 
+/// The command line (clap): `fmu_build --help` prints it.
+#[derive(Parser)]
+#[command(
+    name = "fmu_build",
+    version,
+    about = "Builds the project's FMUs (FMI 2.0 and FMI 3.0) into target/fmu/",
+    long_about = "Builds the project's FMUs (FMI 2.0 and FMI 3.0) into target/fmu/: MaglevBridge.fmu and \
+                  GroundMotion.fmu, and their FMI 3.0 builds in target/fmu/fmi3/. Without options, every \
+                  model with the host's library only."
+)]
+struct Cli {
+    /// Vehicle slots of MaglevBridge (at least 2): builds only the models with slots, written as
+    /// MaglevBridge-N.fmu (MaglevBridge.fmu for the default 8); the other FMUs are left as they are
+    #[arg(long, value_name = "N", value_parser = parse_slots)]
+    slots: Option<usize>,
+    /// Output folder [default: target/fmu in the workspace]
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Also rewrite the committed modelDescription/**/modelDescription.xml from the variable tables
+    #[arg(long)]
+    model_description: bool,
+    /// Also build the benchmark FMUs (NullOutputs.fmu)
+    #[arg(long)]
+    bench: bool,
+    /// Platforms to build the libraries for: `all`, or a comma list of linux64/x86_64-linux,
+    /// win64/x86_64-windows, aarch64-linux [default: the host's]
+    #[arg(long, value_name = "LIST", value_parser = parse_platforms)]
+    platforms: Option<PlatformList>,
+}
+
+/// A parsed `--platforms` list (a newtype, so that clap takes it as one value).
+#[derive(Clone)]
+struct PlatformList(Vec<Platform>);
+
+fn parse_platforms(list: &str) -> Result<PlatformList, String> {
+    Platform::parse_list(list).map(PlatformList)
+}
+
+fn parse_slots(value: &str) -> Result<usize, String> {
+    let slots: usize = value.parse().map_err(|_| format!("{value}: not a number"))?;
+    let max = maglev_models::maglev_bridge::MAX_SLOTS;
+    if !(2..=max).contains(&slots) {
+        return Err(format!("{slots}: must be in [2, {max}]"));
+    }
+    Ok(slots)
+}
+
+/// What one run builds, resolved from the command line.
 struct Options {
     slots: usize,
+    /// `--slots` was given: only the models with slots are built.
+    slots_only: bool,
     out: PathBuf,
     model_description: bool,
     bench: bool,
     platforms: Vec<Platform>,
 }
 
-fn parse(root: &Path) -> Result<Options, String> {
-    let mut options = Options {
-        slots: maglev_models::maglev_bridge::DEFAULT_SLOTS,
-        out: root.join("target").join("fmu"),
-        model_description: false,
-        bench: false,
-        platforms: Vec::new(),
-    };
-    let mut args = std::env::args().skip(1);
-    while let Some(arg) = args.next() {
-        match arg.as_str() {
-            "--slots" => {
-                let value = args.next().ok_or("--slots needs a number")?;
-                options.slots = value.parse().map_err(|_| format!("--slots {value}: not a number"))?;
-                let max = maglev_models::maglev_bridge::MAX_SLOTS;
-                if !(2..=max).contains(&options.slots) {
-                    return Err(format!("--slots {}: must be in [2, {max}]", options.slots));
-                }
-            }
-            "--out" => options.out = PathBuf::from(args.next().ok_or("--out needs a folder")?),
-            "--model-description" => options.model_description = true,
-            "--bench" => options.bench = true,
-            "--platforms" => {
-                options.platforms = Platform::parse_list(&args.next().ok_or("--platforms needs a list")?)?
-            }
-            other => {
-                return Err(format!("unknown option {other}; see the doc comment of fmu_build/src/main.rs"))
-            }
+fn options(cli: Cli, root: &Path) -> Result<Options, String> {
+    let platforms = match cli.platforms {
+        Some(PlatformList(platforms)) => platforms,
+        None => {
+            vec![Platform::host().ok_or("this host is none of the platforms; name them with --platforms")?]
         }
+    };
+    Ok(Options {
+        slots: cli.slots.unwrap_or(maglev_models::maglev_bridge::DEFAULT_SLOTS),
+        slots_only: cli.slots.is_some(),
+        out: cli.out.unwrap_or_else(|| root.join("target").join("fmu")),
+        model_description: cli.model_description,
+        bench: cli.bench,
+        platforms,
+    })
+}
+
+impl Options {
+    /// Whether this run builds `product`: `--bench` adds the benchmark FMUs, `--slots` keeps
+    /// only the models with slots (so a longer train's build leaves GroundMotion.fmu alone).
+    fn builds(&self, product: &Product) -> bool {
+        (self.bench || !product.bench_only) && (!self.slots_only || product.slots_variable.is_some())
     }
-    if options.platforms.is_empty() {
-        let host =
-            Platform::host().ok_or("this host is none of the platforms; name them with --platforms")?;
-        options.platforms.push(host);
-    }
-    Ok(options)
 }
 
 fn workspace_root() -> PathBuf {
@@ -306,14 +345,14 @@ fn compile(
 
 fn main() -> ExitCode {
     let root = workspace_root();
-    let options = match parse(&root) {
+    let options = match options(Cli::parse(), &root) {
         Ok(options) => options,
         Err(message) => {
             eprintln!("fmu_build: {message}");
             return ExitCode::from(2);
         }
     };
-    for product in PRODUCTS.iter().filter(|p| options.bench || !p.bench_only) {
+    for product in PRODUCTS.iter().filter(|p| options.builds(p)) {
         let fmi3 = product.fmi3.as_ref().map(|fmi3| build_fmi3(product, fmi3, &options, &root));
         for result in std::iter::once(build(product, &options, &root)).chain(fmi3) {
             match result {
@@ -326,4 +365,46 @@ fn main() -> ExitCode {
         }
     }
     ExitCode::SUCCESS
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::error::ErrorKind;
+
+    fn parsed(args: &[&str]) -> Result<Options, clap::Error> {
+        let cli = Cli::try_parse_from(std::iter::once("fmu_build").chain(args.iter().copied()))?;
+        Ok(options(cli, Path::new("/workspace")).expect("the host is a known platform"))
+    }
+
+    #[test]
+    fn help_and_a_wrong_option_show_the_usage() {
+        let help = parsed(&["--help"]).err().expect("--help stops with the help text");
+        assert_eq!(help.kind(), ErrorKind::DisplayHelp);
+        assert!(help.to_string().contains("Usage: fmu_build [OPTIONS]"));
+        assert!(help.to_string().contains("--platforms <LIST>"));
+        let wrong = parsed(&["--bogus"]).err().expect("an unknown option is refused");
+        assert_eq!((wrong.kind(), wrong.exit_code()), (ErrorKind::UnknownArgument, 2));
+        let text = wrong.render().to_string();
+        assert!(text.contains("'--bogus'") && text.contains("Usage: fmu_build [OPTIONS]"), "{text}");
+        let typo = parsed(&["--slot", "16"]).err().expect("a misspelt option is refused");
+        assert!(typo.render().to_string().contains("a similar argument exists: '--slots'"));
+        let small = parsed(&["--slots", "1"]).err().expect("one slot is too few");
+        assert_eq!(small.kind(), ErrorKind::ValueValidation);
+    }
+
+    #[test]
+    fn a_slots_build_writes_only_the_models_with_slots() {
+        let products =
+            |o: &Options| PRODUCTS.iter().filter(|p| o.builds(p)).map(|p| p.identifier).collect::<Vec<_>>();
+        let default = parsed(&[]).unwrap();
+        assert_eq!(products(&default), ["MaglevBridge", "GroundMotion"]);
+        assert_eq!(default.out, Path::new("/workspace/target/fmu"));
+        let slots = parsed(&["--slots", "16"]).unwrap();
+        assert_eq!((products(&slots), slots.slots), (vec!["MaglevBridge"], 16));
+        let bench = parsed(&["--bench", "--platforms", "linux64,aarch64-linux", "--out", "x"]).unwrap();
+        assert_eq!(products(&bench), ["MaglevBridge", "GroundMotion", "NullOutputs"]);
+        assert_eq!(bench.platforms.len(), 2);
+        assert_eq!(bench.out, Path::new("x"));
+    }
 }

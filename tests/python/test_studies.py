@@ -4,7 +4,6 @@ amplification, the constraint band held)."""
 
 import json
 import os
-import sys
 
 import numpy as np
 import pytest
@@ -13,12 +12,11 @@ from maglev_tools.provenance import read_csv_header
 from maglev_tools.runner import Case, FmuInstance, run_cases
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "examples", "studies"))
 
 
 @pytest.fixture(scope="module")
 def studies(fmu, tmp_path_factory):
-    import run_all
+    from maglev_tools.paper_studies import run_all
 
     out = tmp_path_factory.mktemp("studies")
     run_all.main(["--out", str(out), "--quick", "--no-progress", "--fmu", fmu])
@@ -152,7 +150,10 @@ def test_a_discarded_step_is_recorded_not_raised(fmu):
                  "control.Ki": 0.0, "control.Kd": 0.0}, stop=12.0)
     with FmuInstance(fmu) as instance:
         result = instance.run(case)
-        assert result.status == "discard" and 0.5 < result.failed_at < 12.0
+        # The gap closed: a contact, with the mass, its place and the FMU's reason.
+        assert result.status == "contact" and 0.5 < result.failed_at < 12.0
+        assert result.contact.mass >= 1 and result.contact.gap <= 0 and "touched the guideway" in result.message
+        assert result.failed_at < result.contact.time <= result.failed_at + 0.005 + 1e-12
         again = instance.run(Case({"train.speed": 60.0, "train.entryTime": 0.3}, stop=1.0))
         assert again.ok
 
