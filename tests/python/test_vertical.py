@@ -31,8 +31,10 @@ def vertical_input(times, left, right):
 
 
 @pytest.fixture(scope="module")
-def fmu3(fmu):
-    path = os.path.join(os.path.dirname(fmu), "fmi3", "MaglevBridge.fmu")
+def fmu3():
+    from maglev_tools import fmu_path
+
+    path = fmu_path("MaglevBridge", "3.0", must_exist=False)
     assert os.path.exists(path), f"{path} is missing: run `cargo run --release -p fmu_build`"
     return path
 
