@@ -39,7 +39,8 @@ pub fn fmi2GetVersion<M: Model>() -> fmi2String {
 }
 
 fmi_export_common::debug_logging_entry! {
-    instance: fmi2Component, status: fmi2Status, boolean: fmi2Boolean, string: fmi2String, name: fmi2SetDebugLogging,
+    instance: fmi2Component, status: fmi2Status, boolean: fmi2Boolean, string: fmi2String,
+    name: fmi2SetDebugLogging,
 }
 
 /// fmi2Instantiate: checks type, GUID and arguments, then creates the model.

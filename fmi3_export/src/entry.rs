@@ -45,7 +45,8 @@ pub fn fmi3GetVersion<M: Model>() -> fmi3String {
 }
 
 fmi_export_common::debug_logging_entry! {
-    instance: fmi3Instance, status: fmi3Status, boolean: fmi3Boolean, string: fmi3String, name: fmi3SetDebugLogging,
+    instance: fmi3Instance, status: fmi3Status, boolean: fmi3Boolean, string: fmi3String,
+    name: fmi3SetDebugLogging,
 }
 
 /// Logs a refusal of an instantiation function through the callback it was given.
