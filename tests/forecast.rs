@@ -7,6 +7,26 @@ use maglev_bridge::preview::tower_forecast::vertical_forecast;
 use maglev_bridge::preview::{GuidewayForecast, MovingLoad};
 use maglev_bridge::{LinearInput, Parameters, Simulation};
 
+/// The masses as the forecast sees them: where each is now and its load on the beam.
+fn moving_loads(sim: &Simulation) -> Vec<MovingLoad> {
+    let (p, t) = (sim.parameters(), sim.time());
+    (0..sim.mass_count())
+        .map(|j| {
+            let s = &sim.state().masses[j];
+            MovingLoad {
+                position: p.train.speed * (t - p.train.entry_time) - p.mass_offset(j),
+                load: sim.unit().levitation_force(s) + sim.unit().actuator_force(s),
+            }
+        })
+        .collect()
+}
+
+/// The guideway's height under mass j, from the mass and its gap: z = y - (h - h0).
+fn guideway(sim: &Simulation, j: usize) -> f64 {
+    let m = sim.mass(j);
+    m.displacement - (m.gap - sim.parameters().vehicle.nominal_gap)
+}
+
 #[test]
 fn with_the_ground_still_the_forecast_meets_the_guideway_to_a_millimetre_at_the_horizon() {
     let mut p = Parameters::mg1();
@@ -16,24 +36,11 @@ fn with_the_ground_still_the_forecast_meets_the_guideway_to_a_millimetre_at_the_
     let k = sim.mass_count();
     let mut forecast = GuidewayForecast::new(sim.beam(), knot, knots, k);
     let still = LinearInput::default();
-    let h0 = p.vehicle.nominal_gap;
-    let guideway = |sim: &Simulation, j: usize| {
-        let m = sim.mass(j);
-        m.displacement - (m.gap - h0)
-    };
     let (mut worst_first, mut worst_last, mut largest_change) = (0.0f64, 0.0f64, 0.0f64);
     for start in [1.0, 1.6, 2.2, 2.8, 3.4] {
         sim.advance_to(start, still, still).unwrap();
         let t = sim.time();
-        let loads: Vec<MovingLoad> = (0..k)
-            .map(|j| {
-                let s = &sim.state().masses[j];
-                MovingLoad {
-                    position: p.train.speed * (t - p.train.entry_time) - p.mass_offset(j),
-                    load: sim.unit().levitation_force(s) + sim.unit().actuator_force(s),
-                }
-            })
-            .collect();
+        let loads = moving_loads(&sim);
         let state = sim.state();
         let towers = (|_| 0.0, |_| SupportMotion::default());
         forecast.run(sim.beam(), (&state.q, &state.qd), &loads, p.train.speed, towers, |_| (0.0, 0.0));
@@ -79,11 +86,6 @@ fn under_a_steady_vertical_rise_of_the_towers_the_forecast_carries_the_line() {
         let up = LinearInput { value: rate * t, rate };
         TowerInputs { left_vertical: up, right_vertical: up, ..TowerInputs::default() }
     };
-    let h0 = p.vehicle.nominal_gap;
-    let guideway = |sim: &Simulation, j: usize| {
-        let m = sim.mass(j);
-        m.displacement - (m.gap - h0)
-    };
     let advance = |sim: &mut Simulation, end: f64| {
         while sim.time() < end - 1e-12 {
             let t = sim.time();
@@ -94,15 +96,7 @@ fn under_a_steady_vertical_rise_of_the_towers_the_forecast_carries_the_line() {
     for start in [1.0, 1.6, 2.2, 2.8] {
         advance(&mut sim, start);
         let t = sim.time();
-        let loads: Vec<MovingLoad> = (0..k)
-            .map(|j| {
-                let s = &sim.state().masses[j];
-                MovingLoad {
-                    position: p.train.speed * (t - p.train.entry_time) - p.mass_offset(j),
-                    load: sim.unit().levitation_force(s) + sim.unit().actuator_force(s),
-                }
-            })
-            .collect();
+        let loads = moving_loads(&sim);
         let state = sim.state();
         let line = |ahead: f64| {
             if ahead > 0.0 {
