@@ -2,9 +2,10 @@
 and a process pool of such instances for sweeps.
 
 A `Case` is a set of start values (parameter name -> value, by the names of
-modelDescription.xml), a simulated time window, optional tower displacement inputs and the
-outputs whose histories are wanted. `FmuInstance.run(case)` returns a `Result` with the final
-values of the crossing summaries and calculated parameters (`ModelVariables.final_values`: what
+modelDescription.xml), a simulated time window, optional tower displacement inputs (horizontal
+`ground` / `ground_right`, vertical `vertical` / `vertical_right`) and the outputs whose
+histories are wanted. `FmuInstance.run(case)` returns a `Result` with the final values of the
+crossing summaries and calculated parameters (`ModelVariables.final_values`: what
 the XML declares, nothing listed here), the histories, and the status: a communication step that
 returns fmi2Discard is recorded, not raised, with the last successful time: as status "contact"
 when the FMU logged that a magnet touched the guideway (`Result.contact`: time, mass, position,
@@ -72,6 +73,8 @@ class Case:
     step: float = None
     ground: Record = None  # left tower displacement (m), in simulation time
     ground_right: Record = None  # right tower (only with ground.rightFromLag = false)
+    vertical: Record = None  # left tower's vertical displacement (m, upward), in simulation time
+    vertical_right: Record = None  # right tower's vertical one (only with ground.rightFromLag = false)
     histories: tuple = ()
     history_every: int = 1  # record histories every n communication steps
     tag: dict = field(default_factory=dict)  # carried into the Result (e.g. speed, vehicle)
@@ -87,6 +90,13 @@ class Case:
         if self.stop is not None:
             return float(self.stop)
         return fmu.crossing_window(self.parameters)[1] + self.tail
+
+
+def tower_inputs(case):
+    """(input name, record) of `case`'s four tower channels, in the FMU's input order."""
+    return (("ground.displacementLeft", case.ground), ("ground.displacementRight", case.ground_right),
+            ("ground.verticalDisplacementLeft", case.vertical),
+            ("ground.verticalDisplacementRight", case.vertical_right))
 
 
 @dataclass
@@ -258,7 +268,7 @@ class FmuInstance:
         steps = int(np.floor((stop - start) / h + 1e-9))
         grid = start + np.arange(steps + 1) * h
         inputs, refs = [], []
-        for name, record in (("ground.displacementLeft", case.ground), ("ground.displacementRight", case.ground_right)):
+        for name, record in tower_inputs(case):
             if record is not None:
                 d = record.at(grid)
                 inputs.append((d, np.diff(d) / h))

@@ -21,7 +21,8 @@ def studies(fmu, tmp_path_factory):
     out = tmp_path_factory.mktemp("studies")
     run_all.main(["--out", str(out), "--quick", "--no-progress", "--fmu", fmu])
     summaries = {}
-    for name in ("tables", "tr06", "ziegler_nichols", "speed_sweep", "seismic", "constraints", "section_6_5"):
+    for name in ("tables", "tr06", "ziegler_nichols", "speed_sweep", "seismic", "constraints", "section_6_5",
+                 "vertical"):
         with open(out / name / "summary.json") as f:
             summaries[name] = json.load(f)
     return out, summaries
@@ -31,7 +32,8 @@ def test_every_study_writes_its_files_with_provenance(studies):
     out, summaries = studies
     assert (out / "REPORT.md").exists()
     report = (out / "REPORT.md").read_text()
-    for section in ("Tables 1 and 2", "Section 6.1", "Section 6.2", "Section 6.3", "Section 6.4", "Section 6.5"):
+    for section in ("Tables 1 and 2", "Section 6.1", "Section 6.2", "Section 6.3", "Section 6.4", "Section 6.5",
+                    "Vertical ground motion"):
         assert section in report
     for name, summary in summaries.items():
         assert summary["files"], name
@@ -200,3 +202,33 @@ def test_the_rail_seeds_study_shows_the_spread_next_to_the_smooth_rail(studies):
                 assert lo >= h0 - dh - 1e-6 and hi <= h0 + dh + 1e-6, (config, kmh, seed, lo, hi)
     report = (out / "REPORT.md").read_text()
     assert "on the irregular rail, over seeds" in report and "sigma_r = 1.45 mm" in report
+
+
+def test_the_vertical_study_shows_each_component_and_its_convergence(studies):
+    out, summaries = studies
+    t = summaries["vertical"]
+    assert t["settings"]["communication_step_s"] == 0.005 and t["settings"]["modes"] == 16
+    assert t["settings"]["internal_step_s"] == 0.0025 and t["settings"]["speeds_kmh"] == [218.0]
+    rows = {(r["control"], r["ground"]): r for r in t["rows"]}
+    assert len(rows) == len(t["rows"]) == 8 and all(r["status"] == "ok" for r in t["rows"])
+    calm, vertical = rows[("none", "no ground motion")], rows[("none", "vertical")]
+    horizontal, both = rows[("none", "horizontal")], rows[("none", "both")]
+    # The vertical component shakes the ride and the deck more than still ground, less than the horizontal one.
+    assert calm["av_max"] < vertical["av_max"] < horizontal["av_max"]
+    assert calm["deck_en1990"] < vertical["deck_en1990"] < horizontal["deck_en1990"]
+    assert vertical["min_gap"] < calm["min_gap"] and vertical["max_gap"] > calm["max_gap"]
+    assert both["av_max"] != horizontal["av_max"]  # the two inputs act together
+    h0, dh = t["settings"]["nominal_gap_m"], t["settings"]["gap_band_m"]
+    for ground in ("horizontal", "both"):
+        q = rows[("predictive", ground)]
+        assert h0 - dh - 1e-6 <= q["min_gap"] and q["max_gap"] <= h0 + dh + 1e-6, ground
+    # Without the rule base the headline rows are converged in the step and the modes.
+    for ground in ("horizontal", "vertical", "both"):
+        by = t["convergence"][f"none, {ground}"]
+        assert set(by) == {"default", "quarter_step", "twice_modes"}
+        for refinement in ("quarter_step", "twice_modes"):
+            for key in ("av_max", "deck_en1990"):
+                assert abs(by[refinement][key] / by["default"][key] - 1) < 0.01, (ground, refinement, key)
+    report = (out / "REPORT.md").read_text()
+    assert "| 1000 | 218 | none | vertical | " + f"{vertical['av_max']:.4f} |" in report
+    assert "![vertical: vertical_av_max.png](vertical/vertical_av_max.png)" in report

@@ -5,7 +5,7 @@ them all and `report` writes REPORT.md. `maglev-bridge study NAME` runs one."""
 import importlib
 
 STUDIES = ("tables", "tr06", "ziegler_nichols", "speed_sweep", "seismic", "constraints", "section_6_5", "converged",
-           "rail_seeds")
+           "rail_seeds", "vertical")
 COMMANDS = STUDIES + ("report", "all")
 
 

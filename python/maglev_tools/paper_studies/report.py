@@ -1,9 +1,11 @@
 """Writes OUT/REPORT.md from the studies' summary.json files: every number the paper states
-beside the FMU's, and where and why they differ. Usage: maglev-bridge study report --out DIR"""
+beside the FMU's, and where and why they differ, with the figures of FIGURES. Usage: maglev-bridge
+study report --out DIR [--export docs/report] (the repository's copy: REPORT.md and its figures)."""
 
 import argparse
 import json
 import os
+import re
 
 from .. import paper
 
@@ -96,10 +98,193 @@ def rail_seeds_section(t):
     return "\n".join(md)
 
 
+def vertical_cell(r):
+    """The a_v,max, gap range and deck cells of one row of the vertical study (a contact named)."""
+    if r["status"] == "ok":
+        return [f"{r['av_max']:.4f}", f"{r['min_gap']:.4f}..{r['max_gap']:.4f}", f"{r['deck_en1990']:.3f}"]
+    if r["status"] == "contact":
+        return [f"contact: mass {r['contact_mass']} at t = {r['contact_time']:.4f} s", "-", "-"]
+    return [f"{r['status']} at t = {r.get('failed_at')} s", "-", "-"]
+
+
+def vertical_section(t):
+    """Section of the vertical study (issue 25): the table, the convergence, the two claims."""
+    c = t["settings"]
+    v0 = c["headline_kmh"]
+    md = ["## Vertical ground motion (issue 25; this project's addition, not the paper's)\n",
+          f"{c['vehicle']} crossing under El Centro 1940 Array #9 (NGA-West2 RSN 6, data/PROVENANCE.md): the "
+          f"`{c['horizontal_record']['record_file']}` component moves the towers horizontally "
+          f"(ground.displacementLeft), the `{c['vertical_record']['record_file']}` component vertically "
+          "(ground.verticalDisplacementLeft), or both; the right tower follows the left one delayed by L / c in "
+          "both components (ground.rightFromLag). Displacements by trapezoidal double integration of the "
+          f"accelerograms, no baseline correction; the first mass enters at record time {c['entry_time_s']} s, "
+          "each run starts at the record's start with the bridge at rest. **Every number of this section**: "
+          f"inputs linear (value and input derivative) on {c['communication_step_s'] * 1000:g} ms communication "
+          f"steps, internal step {c['internal_step_s']} s (solver.timeStep = 0: automatic), {c['modes']} modes, "
+          f"beam modes {'stepped exactly' if c['exact_beam'] else 'by Newmark'} (solver.exactBeam), unless the "
+          "convergence table says otherwise. Control: 'none' = no rule base (control.constraints = false); "
+          f"'predictive' = control.constraints = true with the default horizon (control.previewHorizon = "
+          f"{c['preview_horizon_s']} s, a_max = {c['a_max_m_s2']} m/s^2, dh = {c['gap_band_m']} m, h0 = "
+          f"{c['nominal_gap_m']} m). The deck acceleration is bridge.maxDeckAcceleration, the largest over the "
+          "stations in the EN 1990 A2.4.4.2.1 band (relative to the line between the towers, "
+          "docs/INTERPRETATION.md). A run in which a gap closes stops there: 'contact'. "
+          "`models/examples/vertical_study.rs` computes the same rows natively.\n"]
+    rows = []
+    for r in t["rows"]:
+        wave = "-" if r["wave_speed"] is None else f"{r['wave_speed']:.0f}"
+        rows.append([wave, f"{r['speed_kmh']:.0f}", r["control"], r["ground"]] + vertical_cell(r))
+    md.append(table(["c (m/s)", "v (km/h)", "control", "ground", "a_v,max (m/s^2)", "gap range (m)",
+                     "deck, EN 1990 band (m/s^2)"], rows))
+    md.append(f"\nConvergence of the {v0:.0f} km/h rows at c = {t['settings']['wave_speeds_m_s'][0]:.0f} m/s: the "
+              f"same at a quarter of the internal step ({c['quarter_step']}, i.e. {c['internal_step_s'] / 4} s) and "
+              f"with twice the modes (bridge.modes = {c['twice_modes']}), same inputs:\n")
+    names = {"default": f"{c['internal_step_s']} s, {c['modes']} modes",
+             "quarter_step": f"{c['internal_step_s'] / 4} s, {c['modes']} modes",
+             "twice_modes": f"{c['internal_step_s']} s, {c['twice_modes']} modes"}
+    rows = []
+    for label, by in t["convergence"].items():
+        base = by["default"]
+        for refinement, q in by.items():
+            cells = vertical_cell(q)
+            if refinement != "default" and q["status"] == "ok" and base["status"] == "ok":
+                cells[0] += f" ({100 * (q['av_max'] / base['av_max'] - 1):+.2f} %)"
+                cells[2] += f" ({100 * (q['deck_en1990'] / base['deck_en1990'] - 1):+.2f} %)"
+            rows.append([label, names[refinement]] + cells)
+    md.append(table(["control, ground", "internal step, modes", "a_v,max (m/s^2)", "gap range (m)",
+                     "deck, EN 1990 band (m/s^2)"], rows))
+
+    def pick(control, ground, wave=None):
+        return [r for r in t["rows"] if r["control"] == control and r["ground"] == ground
+                and (wave is None or r["wave_speed"] in (wave, None))]
+
+    def ok_values(rows, key):
+        return [r[key] for r in rows if r["status"] == "ok"]
+
+    def span(values, digits=2, sign=""):
+        low, high = f"{min(values):{sign}.{digits}f}", f"{max(values):{sign}.{digits}f}"
+        return low if low == high else f"{low}..{high}"
+
+    def change(a, b, key):
+        """Percent changes of `key` from rows b to rows a at the same speed and wave speed (both ok)."""
+        by = {(r["speed_kmh"], r["wave_speed"]): r for r in b if r["status"] == "ok"}
+        return [100 * (r[key] / by[(r["speed_kmh"], r["wave_speed"])][key] - 1) for r in a
+                if r["status"] == "ok" and (r["speed_kmh"], r["wave_speed"]) in by]
+
+    calm, vert = pick("none", "no ground motion"), pick("none", "vertical")
+    ok_vert = [r for r in vert if r["status"] == "ok"]
+    waves = t["settings"]["wave_speeds_m_s"]
+    words = []
+    if ok_vert and calm:
+        ratio = [r["av_max"] / next(q["av_max"] for q in calm if q["speed_kmh"] == r["speed_kmh"]) for r in ok_vert]
+        h0 = c["nominal_gap_m"]
+        swing = max(max(h0 - r["min_gap"], r["max_gap"] - h0) for r in ok_vert)
+        calm_swing = max(max(h0 - r["min_gap"], r["max_gap"] - h0) for r in calm)
+        words.append(
+            "**Yang et al.: vertical ground excitation 'would affect drastically the stability of the train'.** "
+            f"Without a rule base, the vertical component alone gives a_v,max {span(ok_values(vert, 'av_max'))} m/s^2 "
+            f"against {span([r['av_max'] for r in calm], 3)} m/s^2 without ground motion (x{min(ratio):.2f}..x"
+            f"{max(ratio):.2f}), and moves the gap at most {1000 * swing:.1f} mm from h0 (against "
+            f"{1000 * calm_swing:.1f} mm without ground motion; h0 = {1000 * h0:.0f} mm)"
+            + (": no contact." if all(r["status"] == "ok" for r in vert) else "; some runs touched the guideway.")
+            + (" It raises the ride's acceleration, but the train's stability (its gaps) is far from threatened by "
+               "this record's vertical component on this bridge: the claim does not hold here."
+               if swing < 0.5 * h0 and all(r["status"] == "ok" for r in vert) else
+               " The gaps come near the guideway: the claim holds here."))
+        for wave in waves:
+            both, horizontal = pick("none", "both", wave), pick("none", "horizontal", wave)
+            a = change(both, horizontal, "av_max")
+            contacts = (sum(r["status"] == "contact" for r in horizontal), sum(r["status"] == "contact" for r in both))
+            words.append(
+                f"At c = {wave:.0f} m/s, adding the vertical component to the horizontal one changes a_v,max by "
+                + (f"{span(a, 1, '+')} %" if a else "- (no pair of runs both ok)")
+                + f" ({len(a)} speed{'s' if len(a) != 1 else ''} with both runs ok); gaps closed in {contacts[0]} "
+                f"(horizontal only) and {contacts[1]} (both) of {len(both)} runs.")
+        deck = [r["deck_en1990"] / next(q["deck_en1990"] for q in calm if q["speed_kmh"] == r["speed_kmh"])
+                for r in ok_vert]
+        quake = [r["deck_en1990"] for r in t["rows"] if r["ground"] == "horizontal" and r["control"] == "none"
+                 and r["status"] == "ok"]
+        smaller = bool(quake) and max(r["deck_en1990"] for r in ok_vert) < 0.5 * min(quake)
+        verdict = ("does not hold" if max(deck) <= 1 else
+                   "holds against the crossing on still ground, but the vertical motion is a small part of an "
+                   "earthquake's effect here: the horizontal wave passage dominates" if smaller else "holds")
+        pgas = (f"vertical PGA {c['pga_vertical_g']:.3f} g, horizontal {c['pga_horizontal_g']:.3f} g"
+                if c.get("pga_vertical_g") and c.get("pga_horizontal_g") else "its PGAs not known")
+        words.append(
+            "**Yau and Fryba: vertical support motion 'would totally amplify the dynamic response of a single-span "
+            "bridge subject to multiple moving loads'.** The deck acceleration in the EN 1990 band under the vertical "
+            f"component alone is {span([r['deck_en1990'] for r in ok_vert])} m/s^2 against "
+            f"{span([r['deck_en1990'] for r in calm])} m/s^2 without ground motion (x{min(deck):.2f}..x"
+            f"{max(deck):.2f}; the largest ratios where the train alone excites the deck least)"
+            + (", far less than what the horizontal wave passage brings (" if smaller
+               else ", comparable with what the horizontal wave passage brings (")
+            + ", ".join(f"c = {w:.0f} m/s: {span(ok_values(pick('none', 'horizontal', w), 'deck_en1990'))} m/s^2"
+                        for w in waves)
+            + "); with both components the deck acceleration changes from the horizontal alone's by "
+            + "; ".join(f"{span(d, 1, '+')} % at c = {w:.0f} m/s" for w in waves
+                        if (d := change(pick("none", "both", w), pick("none", "horizontal", w), "deck_en1990")))
+            + ". For this bridge (the towers' vertical motion moves the deck's ends rigidly, the deck answers the "
+            f"inertia of that line in its sine modes) and this record ({pgas}), the claim {verdict}.")
+    predictive = {label: by for label, by in t["convergence"].items() if label.startswith("predictive")}
+    if predictive:
+        moves = []
+        for label, by in predictive.items():
+            if all(q["status"] == "ok" for q in by.values()):
+                moves.append(f"{label.split(', ')[1]} {by['default']['av_max']:.2f} -> "
+                             f"{by['quarter_step']['av_max']:.2f} (dt/4) -> "
+                             f"{by['twice_modes']['av_max']:.2f} (2x modes)")
+        words.append(
+            "**The predictive layer's rows are not converged**: at "
+            f"{v0:.0f} km/h its a_v,max (m/s^2) moves " + "; ".join(moves) + ". They also move in the second or "
+            "third digit with the last bits of the master's clock (the runner's grid against the native example's "
+            "accumulated one): with the ground moving the layer's constrained steps amplify round-off. This is "
+            "issue 26's known weakness of the layer, not a property of the vertical input; read those rows for "
+            "their trend only (the gap band held, a_v,max far above a_max where the horizontal component acts).")
+    md.append("\n" + "\n\n".join(words) + "\n")
+    return "\n".join(md)
+
+
+# The figures REPORT.md shows, per study (the rest stay in the study's folder with their CSVs).
+FIGURES = {"tables": ["mode_types.png"], "tr06": ["fig05_midspan_deflection.png"],
+           "ziegler_nichols": ["zn_stability.png"], "speed_sweep": ["fig10_av_max.png", "fig11_ab_max.png"],
+           "seismic": ["fig10_av_max_seismic.png", "fig13_gaps_MG1.png"],
+           "constraints": ["fig13_14_gaps_constraints.png", "fig16_effort_split.png"],
+           "section_6_5": ["section_6_5.png"], "vertical": ["vertical_av_max.png"]}
+FIGURE_LINK = re.compile(r"!\[[^\]]*\]\(([^)\s]+\.png)\)")
+
+
+def figure_links(out, summaries, name):
+    """Markdown images of study `name`'s FIGURES that its run wrote, by paths relative to OUT."""
+    written = (summaries.get(name) or {}).get("files", [])
+    shown = [f for f in FIGURES.get(name, []) if f in written and os.path.exists(os.path.join(out, name, f))]
+    return "".join(f"![{name}: {f}]({name}/{f})\n" for f in shown) + ("\n" if shown else "")
+
+
+def export(out, folder):
+    """Copies OUT/REPORT.md and the figures it links into `folder` (e.g. docs/report), each figure
+    as a 256-colour PNG (line plots look the same at about a third of the size); returns the
+    paths written."""
+    from PIL import Image
+
+    with open(os.path.join(out, "REPORT.md"), encoding="utf-8") as fh:
+        text = fh.read()
+    os.makedirs(folder, exist_ok=True)
+    written = [os.path.join(folder, "REPORT.md")]
+    with open(written[0], "w", encoding="utf-8") as fh:
+        fh.write(text)
+    for link in FIGURE_LINK.findall(text):
+        target = os.path.join(folder, link)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        with Image.open(os.path.join(out, link)) as image:
+            image.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT).save(target, "PNG",
+                                                                                          optimize=True)
+        written.append(target)
+    return written
+
+
 def write_report(out):
     s = {name: load(out, name)
          for name in ("tables", "tr06", "ziegler_nichols", "speed_sweep", "seismic", "constraints", "section_6_5",
-                      "converged", "rail_seeds")}
+                      "converged", "rail_seeds", "vertical")}
     any_summary = next((v for v in s.values() if v), {})
     quick = any(v and v.get("quick") for v in s.values())
     md = ["# Yau's paper regenerated from MaglevBridge.fmu\n",
@@ -128,6 +313,7 @@ def write_report(out):
                   "free vibration (symmetric/antisymmetric station combinations); the antisymmetric ones "
                   "equal the closed form without cable term exactly, as eq. (36) predicts.\n")
 
+    md.append(figure_links(out, s, "tables"))
     t = s["tr06"]
     if t:
         md.append("## Section 6.1: TR06 verification (Figs 5-6)\n")
@@ -150,6 +336,7 @@ def write_report(out):
                   "girder almost like constant forces. EI is 2.456e10 N m^2 (docs/INTERPRETATION.md: the printed "
                   "24.56e9 kN m^2 would give about 200 Hz).\n")
 
+    md.append(figure_links(out, s, "tr06"))
     t = s["ziegler_nichols"]
     if t:
         md.append("## Section 6.2: Ziegler-Nichols (Figs 7-9, Table 3)\n")
@@ -176,6 +363,7 @@ def write_report(out):
                   "'identical' as the paper says. The paper's MG-1 and MG-2 periods are 'almost identical'; here "
                   "they differ because Gamma0 scales with h0^2.\n")
 
+    md.append(figure_links(out, s, "ziegler_nichols"))
     t = s["speed_sweep"]
     if t:
         md.append("## Section 6.3: a_v,max against speed (Fig. 10) and a_b,max along the span (Fig. 11)\n")
@@ -203,6 +391,7 @@ def write_report(out):
                   "paper's 'suppression' of the symmetric mode by the row of masses. The paper states no "
                   "number for these curves.\n")
 
+    md.append(figure_links(out, s, "speed_sweep"))
     t = s["seismic"]
     if t:
         g = t["ground"]
@@ -238,6 +427,7 @@ def write_report(out):
                   "whole record): " + ", ".join(f"lead {r[0]} s: {r[-1]:+.2f}%" for r in wc[1:])
                   + "; the default lead is converged.\n")
 
+    md.append(figure_links(out, s, "seismic"))
     t = s["constraints"]
     if t:
         md.append("## Section 6.5: constraint rule base (a_max = 0.5 m/s^2, dh = 0.02 m; Figs 10, 13-16)\n")
@@ -273,6 +463,7 @@ def write_report(out):
                   "control effort does not decay above 245 km/h: the constraint force is set by how fast the gap "
                   "must be stopped at a band edge, which grows with the ground-driven gap rate rather than with "
                   "the bridge's feedback, which is what the paper invokes for its decay.\n")
+    md.append(figure_links(out, s, "constraints"))
     t = s["section_6_5"]
     if t:
         md.append(f"## Section 6.5 against the physical limit (a_max = {t['a_max_m_s2']} m/s^2, dh = {t['gap_band_m']} m)\n")
@@ -340,6 +531,7 @@ def write_report(out):
                   "bound shows the band itself demands. "
                   "The on-board knowledge of the bridge's state it assumes is an idealisation "
                   "(docs/INTERPRETATION.md).\n")
+    md.append(figure_links(out, s, "section_6_5"))
     t = s["converged"]
     if t:
         h, n = t["internal_step_s"], t["modes"]
@@ -381,12 +573,21 @@ def write_report(out):
                              f"{f(c['min'], 4)} .. {f(c['max'], 4)}"])
         md.append(table(["case", "quantity", "smooth rail", f"rail, median of {t['seeds']} seeds", "range"], rows))
         md.append("\n")
+    md.append(figure_links(out, s, "converged"))
     t = s["rail_seeds"]
     if t:
         md.append(rail_seeds_section(t))
+    md.append(figure_links(out, s, "rail_seeds"))
+    t = s["vertical"]
+    if t:
+        md.append(vertical_section(t))
+    md.append(figure_links(out, s, "vertical"))
     md.append("## How to regenerate\n\n```sh\nmaglev-bridge study all --out out/studies      # add --quick for the CI "
               "subset\n```\n\n(`pip install maglev-bridge[plots]`; in a checkout `source scripts/python-env.sh` and "
-              "`python examples/studies/run_all.py` do the same.)\n")
+              "`python examples/studies/run_all.py` do the same.) The repository keeps a full run's report and "
+              "its figures in `docs/report/` (`maglev-bridge study report --out out/studies --export docs/report` "
+              "after `maglev-bridge study all`); `tests/python/test_committed_report.py` regenerates its fast rows "
+              "and fails where they drift from what the FMU gives.\n")
     path = os.path.join(out, "REPORT.md")
     with open(path, "w", encoding="utf-8") as fh:
         fh.write("\n".join(md))
@@ -396,8 +597,12 @@ def write_report(out):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--out", default=os.path.join("out", "studies"))
+    p.add_argument("--export", metavar="DIR", help="then copy REPORT.md and its figures into DIR (docs/report)")
     args = p.parse_args(argv)
     print(f"wrote {write_report(args.out)}")
+    if args.export:
+        paths = export(args.out, args.export)
+        print(f"exported {len(paths)} files ({sum(os.path.getsize(x) for x in paths) / 1024:.0f} KiB) to {args.export}")
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 
 Usage: maglev-bridge study all, or python examples/studies/run_all.py [--out DIR] [--quick] [--jobs N] [--no-progress] [--fmu PATH]
 (ground-motion options are passed on to the seismic studies: seismic.py, constraints.py, section_6_5.py,
-converged.py, rail_seeds.py)."""
+converged.py, rail_seeds.py; vertical.py takes its own two El Centro components)."""
 
 import argparse
 import os
@@ -10,9 +10,10 @@ import sys
 import time
 
 from . import (constraints, converged, rail_seeds, report, section_6_5, seismic, speed_sweep, tables, tr06,
-               ziegler_nichols)
+               vertical, ziegler_nichols)
 
-STUDIES = [tables, tr06, ziegler_nichols, speed_sweep, seismic, constraints, section_6_5, converged, rail_seeds]
+STUDIES = [tables, tr06, ziegler_nichols, speed_sweep, seismic, constraints, section_6_5, converged, rail_seeds,
+           vertical]
 GROUND = (seismic, constraints, section_6_5, converged, rail_seeds)
 
 
