@@ -107,35 +107,71 @@ def vertical_cell(r):
     return [f"{r['status']} at t = {r.get('failed_at')} s", "-", "-"]
 
 
-def vertical_section(t):
-    """Section of the vertical study (issue 25): the table, the convergence, the two claims."""
+def span(values, digits=2, sign=""):
+    """'low..high' of `values` as printed, or the one number when both print alike."""
+    low, high = f"{min(values):{sign}.{digits}f}", f"{max(values):{sign}.{digits}f}"
+    return low if low == high else f"{low}..{high}"
+
+
+class VerticalRows:
+    """The vertical study's rows, picked by control, ground and wave speed."""
+
+    def __init__(self, t):
+        self.rows, self.settings = t["rows"], t["settings"]
+
+    def pick(self, control, ground, wave=None):
+        """The rows of `control` and `ground` (at wave speed `wave`, or every one; still ground at all)."""
+        return [r for r in self.rows if r["control"] == control and r["ground"] == ground
+                and (wave is None or r["wave_speed"] in (wave, None))]
+
+    @staticmethod
+    def ok(rows, key):
+        """`key` of the rows that ran to the end."""
+        return [r[key] for r in rows if r["status"] == "ok"]
+
+    @staticmethod
+    def change(a, b, key):
+        """Percent changes of `key` from rows b to rows a at the same speed and wave speed (both ok)."""
+        by = {(r["speed_kmh"], r["wave_speed"]): r for r in b if r["status"] == "ok"}
+        return [100 * (r[key] / by[(r["speed_kmh"], r["wave_speed"])][key] - 1) for r in a
+                if r["status"] == "ok" and (r["speed_kmh"], r["wave_speed"]) in by]
+
+    def ratio(self, rows, key):
+        """`key` of each ok row over the still-ground row of the same speed and control."""
+        calm = {(q["control"], q["speed_kmh"]): q for q in self.rows if q["ground"] == "no ground motion"}
+        return [r[key] / calm[(r["control"], r["speed_kmh"])][key] for r in rows if r["status"] == "ok"]
+
+
+def vertical_intro(c):
+    """The section's title and what every number of it was run with."""
+    return ["## Vertical ground motion (issue 25; this project's addition, not the paper's)\n",
+            f"{c['vehicle']} crossing under El Centro 1940 Array #9 (NGA-West2 RSN 6, data/PROVENANCE.md): the "
+            f"`{c['horizontal_record']['record_file']}` component moves the towers horizontally "
+            f"(ground.displacementLeft), the `{c['vertical_record']['record_file']}` component vertically "
+            "(ground.verticalDisplacementLeft), or both; the right tower follows the left one delayed by L / c in "
+            "both components (ground.rightFromLag). Displacements by trapezoidal double integration of the "
+            f"accelerograms, no baseline correction; the first mass enters at record time {c['entry_time_s']} s, "
+            "each run starts at the record's start with the bridge at rest. **Every number of this section**: "
+            f"inputs linear (value and input derivative) on {c['communication_step_s'] * 1000:g} ms communication "
+            f"steps, internal step {c['internal_step_s']} s (solver.timeStep = 0: automatic), {c['modes']} modes, "
+            f"beam modes {'stepped exactly' if c['exact_beam'] else 'by Newmark'} (solver.exactBeam), unless the "
+            "convergence table says otherwise. Control: 'none' = no rule base (control.constraints = false); "
+            f"'predictive' = control.constraints = true with the default horizon (control.previewHorizon = "
+            f"{c['preview_horizon_s']} s, a_max = {c['a_max_m_s2']} m/s^2, dh = {c['gap_band_m']} m, h0 = "
+            f"{c['nominal_gap_m']} m). The deck acceleration is bridge.maxDeckAcceleration, the largest over the "
+            "stations in the EN 1990 A2.4.4.2.1 band (relative to the line between the towers, "
+            "docs/INTERPRETATION.md). A run in which a gap closes stops there: 'contact'. "
+            "`models/examples/vertical_study.rs` computes the same rows natively.\n"]
+
+
+def vertical_tables(t):
+    """The table of every row, and the convergence table of the headline rows."""
     c = t["settings"]
-    v0 = c["headline_kmh"]
-    md = ["## Vertical ground motion (issue 25; this project's addition, not the paper's)\n",
-          f"{c['vehicle']} crossing under El Centro 1940 Array #9 (NGA-West2 RSN 6, data/PROVENANCE.md): the "
-          f"`{c['horizontal_record']['record_file']}` component moves the towers horizontally "
-          f"(ground.displacementLeft), the `{c['vertical_record']['record_file']}` component vertically "
-          "(ground.verticalDisplacementLeft), or both; the right tower follows the left one delayed by L / c in "
-          "both components (ground.rightFromLag). Displacements by trapezoidal double integration of the "
-          f"accelerograms, no baseline correction; the first mass enters at record time {c['entry_time_s']} s, "
-          "each run starts at the record's start with the bridge at rest. **Every number of this section**: "
-          f"inputs linear (value and input derivative) on {c['communication_step_s'] * 1000:g} ms communication "
-          f"steps, internal step {c['internal_step_s']} s (solver.timeStep = 0: automatic), {c['modes']} modes, "
-          f"beam modes {'stepped exactly' if c['exact_beam'] else 'by Newmark'} (solver.exactBeam), unless the "
-          "convergence table says otherwise. Control: 'none' = no rule base (control.constraints = false); "
-          f"'predictive' = control.constraints = true with the default horizon (control.previewHorizon = "
-          f"{c['preview_horizon_s']} s, a_max = {c['a_max_m_s2']} m/s^2, dh = {c['gap_band_m']} m, h0 = "
-          f"{c['nominal_gap_m']} m). The deck acceleration is bridge.maxDeckAcceleration, the largest over the "
-          "stations in the EN 1990 A2.4.4.2.1 band (relative to the line between the towers, "
-          "docs/INTERPRETATION.md). A run in which a gap closes stops there: 'contact'. "
-          "`models/examples/vertical_study.rs` computes the same rows natively.\n"]
-    rows = []
-    for r in t["rows"]:
-        wave = "-" if r["wave_speed"] is None else f"{r['wave_speed']:.0f}"
-        rows.append([wave, f"{r['speed_kmh']:.0f}", r["control"], r["ground"]] + vertical_cell(r))
-    md.append(table(["c (m/s)", "v (km/h)", "control", "ground", "a_v,max (m/s^2)", "gap range (m)",
-                     "deck, EN 1990 band (m/s^2)"], rows))
-    md.append(f"\nConvergence of the {v0:.0f} km/h rows at c = {t['settings']['wave_speeds_m_s'][0]:.0f} m/s: the "
+    rows = [["-" if r["wave_speed"] is None else f"{r['wave_speed']:.0f}", f"{r['speed_kmh']:.0f}", r["control"],
+             r["ground"]] + vertical_cell(r) for r in t["rows"]]
+    md = [table(["c (m/s)", "v (km/h)", "control", "ground", "a_v,max (m/s^2)", "gap range (m)",
+                 "deck, EN 1990 band (m/s^2)"], rows)]
+    md.append(f"\nConvergence of the {c['headline_kmh']:.0f} km/h rows at c = {c['wave_speeds_m_s'][0]:.0f} m/s: the "
               f"same at a quarter of the internal step ({c['quarter_step']}, i.e. {c['internal_step_s'] / 4} s) and "
               f"with twice the modes (bridge.modes = {c['twice_modes']}), same inputs:\n")
     names = {"default": f"{c['internal_step_s']} s, {c['modes']} modes",
@@ -152,93 +188,91 @@ def vertical_section(t):
             rows.append([label, names[refinement]] + cells)
     md.append(table(["control, ground", "internal step, modes", "a_v,max (m/s^2)", "gap range (m)",
                      "deck, EN 1990 band (m/s^2)"], rows))
+    return md
 
-    def pick(control, ground, wave=None):
-        return [r for r in t["rows"] if r["control"] == control and r["ground"] == ground
-                and (wave is None or r["wave_speed"] in (wave, None))]
 
-    def ok_values(rows, key):
-        return [r[key] for r in rows if r["status"] == "ok"]
+def train_claim(v):
+    """Yang et al.'s claim on the train against the rows without a rule base."""
+    calm, vert = v.pick("none", "no ground motion"), v.pick("none", "vertical")
+    ratio, h0 = v.ratio(vert, "av_max"), v.settings["nominal_gap_m"]
+    swing = max(max(h0 - r["min_gap"], r["max_gap"] - h0) for r in vert if r["status"] == "ok")
+    calm_swing = max(max(h0 - r["min_gap"], r["max_gap"] - h0) for r in calm)
+    intact = all(r["status"] == "ok" for r in vert)
+    words = [
+        "**Yang et al.: vertical ground excitation 'would affect drastically the stability of the train'.** "
+        f"Without a rule base, the vertical component alone gives a_v,max {span(v.ok(vert, 'av_max'))} m/s^2 "
+        f"against {span(v.ok(calm, 'av_max'), 3)} m/s^2 without ground motion (x{min(ratio):.2f}..x"
+        f"{max(ratio):.2f}), and moves the gap at most {1000 * swing:.1f} mm from h0 (against "
+        f"{1000 * calm_swing:.1f} mm without ground motion; h0 = {1000 * h0:.0f} mm)"
+        + (": no contact." if intact else "; some runs touched the guideway.")
+        + (" It raises the ride's acceleration, but the train's stability (its gaps) is far from threatened by "
+           "this record's vertical component on this bridge: the claim does not hold here."
+           if swing < 0.5 * h0 and intact else " The gaps come near the guideway: the claim holds here.")]
+    for wave in v.settings["wave_speeds_m_s"]:
+        both, horizontal = v.pick("none", "both", wave), v.pick("none", "horizontal", wave)
+        a = v.change(both, horizontal, "av_max")
+        contacts = [sum(r["status"] == "contact" for r in rows) for rows in (horizontal, both)]
+        words.append(
+            f"At c = {wave:.0f} m/s, adding the vertical component to the horizontal one changes a_v,max by "
+            + (f"{span(a, 1, '+')} %" if a else "- (no pair of runs both ok)")
+            + f" ({len(a)} speed{'s' if len(a) != 1 else ''} with both runs ok); gaps closed in {contacts[0]} "
+            f"(horizontal only) and {contacts[1]} (both) of {len(both)} runs.")
+    return words
 
-    def span(values, digits=2, sign=""):
-        low, high = f"{min(values):{sign}.{digits}f}", f"{max(values):{sign}.{digits}f}"
-        return low if low == high else f"{low}..{high}"
 
-    def change(a, b, key):
-        """Percent changes of `key` from rows b to rows a at the same speed and wave speed (both ok)."""
-        by = {(r["speed_kmh"], r["wave_speed"]): r for r in b if r["status"] == "ok"}
-        return [100 * (r[key] / by[(r["speed_kmh"], r["wave_speed"])][key] - 1) for r in a
-                if r["status"] == "ok" and (r["speed_kmh"], r["wave_speed"]) in by]
+def bridge_claim(v):
+    """Yau and Fryba's claim on the bridge against the deck acceleration without a rule base."""
+    c, waves = v.settings, v.settings["wave_speeds_m_s"]
+    calm, vert = v.pick("none", "no ground motion"), v.pick("none", "vertical")
+    deck = v.ratio(vert, "deck_en1990")
+    quake = v.ok(v.pick("none", "horizontal"), "deck_en1990")
+    smaller = bool(quake) and max(v.ok(vert, "deck_en1990")) < 0.5 * min(quake)
+    verdict = ("does not hold" if max(deck) <= 1 else
+               "holds against the crossing on still ground, but the vertical motion is a small part of an "
+               "earthquake's effect here: the horizontal wave passage dominates" if smaller else "holds")
+    pgas = (f"vertical PGA {c['pga_vertical_g']:.3f} g, horizontal {c['pga_horizontal_g']:.3f} g"
+            if c.get("pga_vertical_g") and c.get("pga_horizontal_g") else "its PGAs not known")
+    changes = [(w, v.change(v.pick("none", "both", w), v.pick("none", "horizontal", w), "deck_en1990")) for w in waves]
+    return [
+        "**Yau and Fryba: vertical support motion 'would totally amplify the dynamic response of a single-span "
+        "bridge subject to multiple moving loads'.** The deck acceleration in the EN 1990 band under the vertical "
+        f"component alone is {span(v.ok(vert, 'deck_en1990'))} m/s^2 against {span(v.ok(calm, 'deck_en1990'))} "
+        f"m/s^2 without ground motion (x{min(deck):.2f}..x{max(deck):.2f}; the largest ratios where the train "
+        "alone excites the deck least)"
+        + (", far less than what the horizontal wave passage brings (" if smaller
+           else ", comparable with what the horizontal wave passage brings (")
+        + ", ".join(f"c = {w:.0f} m/s: {span(v.ok(v.pick('none', 'horizontal', w), 'deck_en1990'))} m/s^2"
+                    for w in waves)
+        + "); with both components the deck acceleration changes from the horizontal alone's by "
+        + "; ".join(f"{span(d, 1, '+')} % at c = {w:.0f} m/s" for w, d in changes if d)
+        + ". For this bridge (the towers' vertical motion moves the deck's ends rigidly, the deck answers the "
+        f"inertia of that line in its sine modes) and this record ({pgas}), the claim {verdict}."]
 
-    calm, vert = pick("none", "no ground motion"), pick("none", "vertical")
-    ok_vert = [r for r in vert if r["status"] == "ok"]
-    waves = t["settings"]["wave_speeds_m_s"]
+
+def predictive_words(t):
+    """How far the predictive layer's headline rows are from converged."""
+    moves = [f"{label.split(', ')[1]} {by['default']['av_max']:.2f} -> {by['quarter_step']['av_max']:.2f} (dt/4) -> "
+             f"{by['twice_modes']['av_max']:.2f} (2x modes)" for label, by in t["convergence"].items()
+             if label.startswith("predictive") and all(q["status"] == "ok" for q in by.values())]
+    if not moves:
+        return []
+    return [
+        f"**The predictive layer's rows are not converged**: at {t['settings']['headline_kmh']:.0f} km/h its a_v,max "
+        "(m/s^2) moves " + "; ".join(moves) + ". They also move in the second or third digit with the last bits "
+        "of the master's clock (the runner's grid against the native example's accumulated one): with the ground "
+        "moving the layer's constrained steps amplify round-off. This is issue 26's known weakness of the layer, "
+        "not a property of the vertical input; read those rows for their trend only (the gap band held, a_v,max "
+        "far above a_max where the horizontal component acts)."]
+
+
+def vertical_section(t):
+    """Section of the vertical study (issue 25): the table, the convergence, the two claims."""
+    md = vertical_intro(t["settings"]) + vertical_tables(t)
+    v = VerticalRows(t)
     words = []
-    if ok_vert and calm:
-        ratio = [r["av_max"] / next(q["av_max"] for q in calm if q["speed_kmh"] == r["speed_kmh"]) for r in ok_vert]
-        h0 = c["nominal_gap_m"]
-        swing = max(max(h0 - r["min_gap"], r["max_gap"] - h0) for r in ok_vert)
-        calm_swing = max(max(h0 - r["min_gap"], r["max_gap"] - h0) for r in calm)
-        words.append(
-            "**Yang et al.: vertical ground excitation 'would affect drastically the stability of the train'.** "
-            f"Without a rule base, the vertical component alone gives a_v,max {span(ok_values(vert, 'av_max'))} m/s^2 "
-            f"against {span([r['av_max'] for r in calm], 3)} m/s^2 without ground motion (x{min(ratio):.2f}..x"
-            f"{max(ratio):.2f}), and moves the gap at most {1000 * swing:.1f} mm from h0 (against "
-            f"{1000 * calm_swing:.1f} mm without ground motion; h0 = {1000 * h0:.0f} mm)"
-            + (": no contact." if all(r["status"] == "ok" for r in vert) else "; some runs touched the guideway.")
-            + (" It raises the ride's acceleration, but the train's stability (its gaps) is far from threatened by "
-               "this record's vertical component on this bridge: the claim does not hold here."
-               if swing < 0.5 * h0 and all(r["status"] == "ok" for r in vert) else
-               " The gaps come near the guideway: the claim holds here."))
-        for wave in waves:
-            both, horizontal = pick("none", "both", wave), pick("none", "horizontal", wave)
-            a = change(both, horizontal, "av_max")
-            contacts = (sum(r["status"] == "contact" for r in horizontal), sum(r["status"] == "contact" for r in both))
-            words.append(
-                f"At c = {wave:.0f} m/s, adding the vertical component to the horizontal one changes a_v,max by "
-                + (f"{span(a, 1, '+')} %" if a else "- (no pair of runs both ok)")
-                + f" ({len(a)} speed{'s' if len(a) != 1 else ''} with both runs ok); gaps closed in {contacts[0]} "
-                f"(horizontal only) and {contacts[1]} (both) of {len(both)} runs.")
-        deck = [r["deck_en1990"] / next(q["deck_en1990"] for q in calm if q["speed_kmh"] == r["speed_kmh"])
-                for r in ok_vert]
-        quake = [r["deck_en1990"] for r in t["rows"] if r["ground"] == "horizontal" and r["control"] == "none"
-                 and r["status"] == "ok"]
-        smaller = bool(quake) and max(r["deck_en1990"] for r in ok_vert) < 0.5 * min(quake)
-        verdict = ("does not hold" if max(deck) <= 1 else
-                   "holds against the crossing on still ground, but the vertical motion is a small part of an "
-                   "earthquake's effect here: the horizontal wave passage dominates" if smaller else "holds")
-        pgas = (f"vertical PGA {c['pga_vertical_g']:.3f} g, horizontal {c['pga_horizontal_g']:.3f} g"
-                if c.get("pga_vertical_g") and c.get("pga_horizontal_g") else "its PGAs not known")
-        words.append(
-            "**Yau and Fryba: vertical support motion 'would totally amplify the dynamic response of a single-span "
-            "bridge subject to multiple moving loads'.** The deck acceleration in the EN 1990 band under the vertical "
-            f"component alone is {span([r['deck_en1990'] for r in ok_vert])} m/s^2 against "
-            f"{span([r['deck_en1990'] for r in calm])} m/s^2 without ground motion (x{min(deck):.2f}..x"
-            f"{max(deck):.2f}; the largest ratios where the train alone excites the deck least)"
-            + (", far less than what the horizontal wave passage brings (" if smaller
-               else ", comparable with what the horizontal wave passage brings (")
-            + ", ".join(f"c = {w:.0f} m/s: {span(ok_values(pick('none', 'horizontal', w), 'deck_en1990'))} m/s^2"
-                        for w in waves)
-            + "); with both components the deck acceleration changes from the horizontal alone's by "
-            + "; ".join(f"{span(d, 1, '+')} % at c = {w:.0f} m/s" for w in waves
-                        if (d := change(pick("none", "both", w), pick("none", "horizontal", w), "deck_en1990")))
-            + ". For this bridge (the towers' vertical motion moves the deck's ends rigidly, the deck answers the "
-            f"inertia of that line in its sine modes) and this record ({pgas}), the claim {verdict}.")
-    predictive = {label: by for label, by in t["convergence"].items() if label.startswith("predictive")}
-    if predictive:
-        moves = []
-        for label, by in predictive.items():
-            if all(q["status"] == "ok" for q in by.values()):
-                moves.append(f"{label.split(', ')[1]} {by['default']['av_max']:.2f} -> "
-                             f"{by['quarter_step']['av_max']:.2f} (dt/4) -> "
-                             f"{by['twice_modes']['av_max']:.2f} (2x modes)")
-        words.append(
-            "**The predictive layer's rows are not converged**: at "
-            f"{v0:.0f} km/h its a_v,max (m/s^2) moves " + "; ".join(moves) + ". They also move in the second or "
-            "third digit with the last bits of the master's clock (the runner's grid against the native example's "
-            "accumulated one): with the ground moving the layer's constrained steps amplify round-off. This is "
-            "issue 26's known weakness of the layer, not a property of the vertical input; read those rows for "
-            "their trend only (the gap band held, a_v,max far above a_max where the horizontal component acts).")
+    if v.ok(v.pick("none", "vertical"), "av_max") and v.pick("none", "no ground motion"):
+        words += train_claim(v) + bridge_claim(v)
+    words += predictive_words(t)
     md.append("\n" + "\n\n".join(words) + "\n")
     return "\n".join(md)
 
