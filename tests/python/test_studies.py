@@ -146,6 +146,25 @@ def test_a_reused_instance_equals_fresh_ones_and_a_pool_equals_one_process(fmu):
         assert a.values == b.values
 
 
+def test_the_runner_feeds_each_vertical_channel(fmu):
+    from maglev_tools.records import Record
+
+    t = np.arange(0.0, 3.0001, 0.01)
+    rise = Record("slow rise", 0.01, 0.05 * np.where(t < 2.0, 0.5 - 0.5 * np.cos(np.pi * t / 2.0), 1.0),
+                  kind="displacement")
+    parameters = {"train.entryTime": 10.0, "ground.rightFromLag": False}  # still before the train comes
+    midspan = ("bridge.midspanDeflection",)
+    with FmuInstance(fmu) as instance:
+        still = instance.run(Case(parameters, stop=3.0, histories=midspan))
+        left = instance.run(Case(parameters, stop=3.0, vertical=rise, histories=midspan))
+        right = instance.run(Case(parameters, stop=3.0, vertical_right=rise, histories=midspan))
+        both = instance.run(Case(parameters, stop=3.0, vertical=rise, vertical_right=rise, histories=midspan))
+    final = [r.histories["bridge.midspanDeflection"][-1] for r in (still, left, right, both)]
+    # Towers raised slowly: the deck follows, rigidly with both, tilted about the other tower with one alone.
+    assert final[0] == 0.0 and abs(final[3] - 0.05) < 5e-4, final
+    assert abs(final[1] - 0.025) < 5e-4 and abs(final[2] - 0.025) < 5e-4, final
+
+
 def test_a_discarded_step_is_recorded_not_raised(fmu):
     # P-only with a tiny gain: the loop is unstable and the gap closes (section 6.2).
     case = Case({"train.speed": 245 / 3.6, "train.entryTime": 0.5, "vehicle.nominalGap": 0.10, "control.Kp": 0.02,

@@ -71,29 +71,16 @@ def row(result):
     return out
 
 
-def main(argv=None):
-    p = parser(__doc__.splitlines()[0])
-    p.add_argument("--horizontal", default=default_record_path(HORIZONTAL_RECORD), help="horizontal component")
-    p.add_argument("--vertical", default=default_record_path(VERTICAL_RECORD), help="vertical component")
-    p.add_argument("--entry", type=float, default=3.0, help="record time (s) at which the first mass enters")
-    args = p.parse_args(argv)
-    plt = setup_matplotlib()
-    study = Study(NAME, args)
-    (horizontal, vertical), pga = records(args)
-    speeds = [HEADLINE_KMH] if args.quick else FULL_SPEEDS_KMH
-    wave_speeds = WAVE_SPEEDS[:1] if args.quick else WAVE_SPEEDS
+def study_cases(args, speeds, wave_speeds, records_, modes):
+    """Every row's Case, and the headline rows' at a quarter of the step and with twice the modes."""
+    horizontal, vertical = records_
     base = {**VEHICLES[VEHICLE], "train.entryTime": args.entry}
-    variables = ModelVariables(args.fmu)
-    modes = int(variables.start("bridge.modes"))
 
     def refined(parameters, refinement):
         """`parameters` at a quarter of their own internal step, or with twice the modes."""
         if refinement == "quarter_step":
-            return {**parameters, "solver.timeStep": 0.25 * step_of(parameters)}
+            return {**parameters, "solver.timeStep": 0.25 * internal_step(parameters, args.fmu)}
         return {**parameters, "bridge.modes": 2 * modes} if refinement == "twice_modes" else parameters
-
-    def step_of(parameters):
-        return calculated_parameters(parameters, args.fmu)["solver.internalStep"]
 
     cases = []
     for c in wave_speeds:
@@ -108,37 +95,27 @@ def main(argv=None):
                         tag = {"wave_speed": c if ground != "no ground motion" else None, "speed_kmh": kmh,
                                "control": control, "ground": ground, "refinement": refinement}
                         cases.append(case(refined(parameters, refinement), ground, horizontal, vertical, tag))
-    results = run_cases(cases, args.fmu, jobs=args.jobs, progress=progress(args), desc="vertical ground motion")
-    rows = [row(r) for r in results]
-    steps = sorted({step_of(c.parameters) for c, r in zip(cases, rows) if r["refinement"] != "quarter_step"})
-    internal_step = steps[0] if len(steps) == 1 else steps
-    main_rows = [r for r in rows if r["refinement"] == "default"]
-    columns = ["wave_speed", "speed_kmh", "control", "ground", "status"] + list(QUANTITIES.values())
-    extra = {"vehicle": VEHICLE, "entry_time_s": args.entry, "communication_step_s": COMMUNICATION_STEP,
-             "inputs": "linear (value and input derivative per communication step)",
-             "internal_step_s": internal_step, "modes": modes, "exact_beam": bool(variables.start("solver.exactBeam")),
-             "preview_horizon_s": variables.start("control.previewHorizon"),
-             "a_max_m_s2": variables.start("control.maxAcceleration"), "gap_band_m": variables.start("control.gapBand"),
-             "nominal_gap_m": VEHICLES[VEHICLE]["vehicle.nominalGap"],
-             "horizontal_record": horizontal.provenance(), "vertical_record": vertical.provenance(),
-             "pga_horizontal_g": pga[0], "pga_vertical_g": pga[1]}
-    study.csv("vertical.csv", columns + ["contact_time", "contact_mass"],
-              [[r.get(k) for k in columns + ["contact_time", "contact_mass"]] for r in main_rows], **extra)
+    return cases
+
+
+def internal_step(parameters, fmu):
+    """solver.internalStep, the step the FMU uses for `parameters`."""
+    return calculated_parameters(parameters, fmu)["solver.internalStep"]
+
+
+def convergence_of(rows):
+    """control, ground -> refinement -> status and quantities, of the headline rows with ground motion."""
     convergence = {}
     for r in rows:
         headline = r["speed_kmh"] == HEADLINE_KMH and r["wave_speed"] in (WAVE_SPEEDS[0], None)
         if headline and r["ground"] != "no ground motion":
             convergence.setdefault(f"{r['control']}, {r['ground']}", {})[r["refinement"]] = {
                 k: r[k] for k in ["status"] + list(QUANTITIES.values())}
-    study.csv("convergence.csv", ["case", "refinement", "status"] + list(QUANTITIES.values()),
-              [[label, refinement, q["status"]] + [q[k] for k in QUANTITIES.values()]
-               for label, by in convergence.items() for refinement, q in by.items()], **extra,
-              quarter_step=QUARTER_STEP, twice_modes=2 * modes)
-    failed = [r for r in rows if r["status"] != "ok"]
-    study.csv("failures.csv", ["tag", "status", "contact_time", "contact_mass", "failed_at"],
-              [[str({k: r[k] for k in ("wave_speed", "speed_kmh", "control", "ground", "refinement")}), r["status"],
-                r.get("contact_time"), r.get("contact_mass"), r.get("failed_at")] for r in failed])
+    return convergence
 
+
+def plot(plt, study, main_rows, wave_speeds):
+    """a_v,max against speed, one panel per wave speed, every ground and control."""
     fig, axes = plt.subplots(1, len(wave_speeds), figsize=(5 * len(wave_speeds), 4.5), squeeze=False)
     for ax, c in zip(axes[0], wave_speeds):
         for ground, color in zip(GROUNDS, ("k", "tab:blue", "tab:red", "tab:purple")):
@@ -155,20 +132,68 @@ def main(argv=None):
     fig.tight_layout()
     study.figure(fig, "vertical_av_max.png")
 
+
+def print_rows(main_rows, settings):
+    """The rows on the terminal."""
+    print(f"Vertical ground motion: {VEHICLE}, El Centro RSN 6 (180 horizontal, UP vertical), entry "
+          f"{settings['entry_time_s']} s, internal step {settings['internal_step_s']} s, {settings['modes']} modes, "
+          f"linear inputs on {COMMUNICATION_STEP} s steps")
+    for r in main_rows:
+        head = f"  c {r['wave_speed']}, {r['speed_kmh']:.0f} km/h, {r['control']}, {r['ground']}: "
+        if r["status"] == "ok":
+            print(head + f"a_v,max {r['av_max']:.4f} m/s2, gap {r['min_gap']:.4f}..{r['max_gap']:.4f} m, "
+                  f"deck {r['deck_en1990']:.3f} m/s2")
+        else:
+            print(head + r["status"]
+                  + (f" at t = {r['contact_time']} s (mass {r['contact_mass']})" if "contact_time" in r else ""))
+
+
+def main(argv=None):
+    p = parser(__doc__.splitlines()[0])
+    p.add_argument("--horizontal", default=default_record_path(HORIZONTAL_RECORD), help="horizontal component")
+    p.add_argument("--vertical", default=default_record_path(VERTICAL_RECORD), help="vertical component")
+    p.add_argument("--entry", type=float, default=3.0, help="record time (s) at which the first mass enters")
+    args = p.parse_args(argv)
+    plt = setup_matplotlib()
+    study = Study(NAME, args)
+    (horizontal, vertical), pga = records(args)
+    speeds = [HEADLINE_KMH] if args.quick else FULL_SPEEDS_KMH
+    wave_speeds = WAVE_SPEEDS[:1] if args.quick else WAVE_SPEEDS
+    variables = ModelVariables(args.fmu)
+    modes = int(variables.start("bridge.modes"))
+    cases = study_cases(args, speeds, wave_speeds, (horizontal, vertical), modes)
+    results = run_cases(cases, args.fmu, jobs=args.jobs, progress=progress(args), desc="vertical ground motion")
+    rows = [row(r) for r in results]
+    steps = sorted({internal_step(c.parameters, args.fmu) for c, r in zip(cases, rows)
+                    if r["refinement"] != "quarter_step"})
+    main_rows = [r for r in rows if r["refinement"] == "default"]
+    extra = {"vehicle": VEHICLE, "entry_time_s": args.entry, "communication_step_s": COMMUNICATION_STEP,
+             "inputs": "linear (value and input derivative per communication step)",
+             "internal_step_s": steps[0] if len(steps) == 1 else steps, "modes": modes,
+             "exact_beam": bool(variables.start("solver.exactBeam")),
+             "preview_horizon_s": variables.start("control.previewHorizon"),
+             "a_max_m_s2": variables.start("control.maxAcceleration"), "gap_band_m": variables.start("control.gapBand"),
+             "nominal_gap_m": VEHICLES[VEHICLE]["vehicle.nominalGap"],
+             "horizontal_record": horizontal.provenance(), "vertical_record": vertical.provenance(),
+             "pga_horizontal_g": pga[0], "pga_vertical_g": pga[1]}
+    columns = ["wave_speed", "speed_kmh", "control", "ground", "status"] + list(QUANTITIES.values())
+    columns += ["contact_time", "contact_mass"]
+    study.csv("vertical.csv", columns, [[r.get(k) for k in columns] for r in main_rows], **extra)
+    convergence = convergence_of(rows)
+    study.csv("convergence.csv", ["case", "refinement", "status"] + list(QUANTITIES.values()),
+              [[label, refinement, q["status"]] + [q[k] for k in QUANTITIES.values()]
+               for label, by in convergence.items() for refinement, q in by.items()], **extra,
+              quarter_step=QUARTER_STEP, twice_modes=2 * modes)
+    failed = [r for r in rows if r["status"] != "ok"]
+    study.csv("failures.csv", ["tag", "status", "contact_time", "contact_mass", "failed_at"],
+              [[str({k: r[k] for k in ("wave_speed", "speed_kmh", "control", "ground", "refinement")}), r["status"],
+                r.get("contact_time"), r.get("contact_mass"), r.get("failed_at")] for r in failed])
+    plot(plt, study, main_rows, wave_speeds)
     study.summary.update({"settings": {**extra, "quarter_step": QUARTER_STEP, "twice_modes": 2 * modes,
                                        "wave_speeds_m_s": list(wave_speeds), "speeds_kmh": speeds,
                                        "headline_kmh": HEADLINE_KMH},
                           "rows": main_rows, "convergence": convergence, "failures": len(failed)})
-    print(f"Vertical ground motion: {VEHICLE}, El Centro RSN 6 (180 horizontal, UP vertical), entry {args.entry} s, "
-          f"internal step {internal_step} s, {modes} modes, linear inputs on {COMMUNICATION_STEP} s steps")
-    for r in main_rows:
-        if r["status"] == "ok":
-            print(f"  c {r['wave_speed']}, {r['speed_kmh']:.0f} km/h, {r['control']}, {r['ground']}: a_v,max "
-                  f"{r['av_max']:.4f} m/s2, gap {r['min_gap']:.4f}..{r['max_gap']:.4f} m, "
-                  f"deck {r['deck_en1990']:.3f} m/s2")
-        else:
-            print(f"  c {r['wave_speed']}, {r['speed_kmh']:.0f} km/h, {r['control']}, {r['ground']}: {r['status']}"
-                  + (f" at t = {r['contact_time']} s (mass {r['contact_mass']})" if "contact_time" in r else ""))
+    print_rows(main_rows, extra)
     return study.finish()
 
 
