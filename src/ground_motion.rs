@@ -46,14 +46,6 @@ pub struct TowerInputs {
     pub right_vertical: LinearInput,
 }
 
-impl TowerInputs {
-    /// Every number of the inputs.
-    pub fn numbers(&self) -> [f64; 8] {
-        let [a, b, c, d] = [self.left, self.right, self.left_vertical, self.right_vertical];
-        [a.value, a.rate, b.value, b.rate, c.value, c.rate, d.value, d.rate]
-    }
-}
-
 /// The inputs of one communication interval: both towers from `start` on.
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct InputPiece {
