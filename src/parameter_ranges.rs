@@ -133,6 +133,8 @@ pub const PREVIEW_HORIZON: ParameterRange = ParameterRange::new("control.preview
 pub const MAX_JERK: ParameterRange = ParameterRange::new("control.maxJerk", 1e-3, 1e6);
 /// Natural frequency of the predictive layer's ride target (Hz): 0 is the LQR's comfort target.
 pub const RIDE_FREQUENCY: ParameterRange = ParameterRange::new("control.rideFrequency", 0.0, 20.0);
+/// Noise on each tower-input sample the predictive layer's estimator assumes (m).
+pub const INPUT_NOISE: ParameterRange = ParameterRange::new("control.inputNoise", 1e-9, 1.0);
 /// PSD coefficient A_v (m^2 rad/m).
 pub const ROUGHNESS: ParameterRange = ParameterRange::new("track.roughness", 1e-15, 1e-2);
 /// PSD corner omega_r (rad/m).

@@ -102,6 +102,145 @@ pub struct ControlParameters {
     /// critically damped, the height the band ahead admits with the least excursion; 0 is the
     /// LQR's comfort target (the paper's controller, clamped to a_max).
     pub ride_frequency: f64,
+    /// The rest of the predictive layer's tuning.
+    pub preview: PreviewTuning,
+}
+
+/// The predictive layer's tuning (issue 26): every value it was tuned with, in one place. The
+/// values a user sets are FMU parameters (`control.previewHorizon`, `control.maxJerk`,
+/// `control.rideFrequency` in [`ControlParameters`], `control.inputNoise` here); the others are
+/// set natively (`constraint_study` takes each by name). Each default says the scenarios it was
+/// chosen on (BENCHMARKS.md section 8 gives the sweeps): "the section 6.5 rows" are MG-1 under
+/// TAP017 EW at 150-350 km/h and c = 500 and 1000 m/s, the 0.1 m tower pulse at its placements
+/// and the bridge vibrating freely.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PreviewTuning {
+    /// Knots of a plan over the horizon (the section 6.5 rows).
+    pub knots: usize,
+    /// The unknown acceleration of the guideway the band's margin allows for (m/s^2): chosen on
+    /// the TAP017 rows, c = 500 m/s and the pulse rows (0.1 / 0.12 / 0.15 / 0.2 / 0.25 / 0.35
+    /// swept, BENCHMARKS.md section 8; El Centro moved by under 7 % across the sweep).
+    pub forecast_drift: f64,
+    /// The margin at every knot, a fraction of the band: the gap between knots and the first
+    /// knot's forecast error (the pulse rows, 2-6 % swept).
+    pub min_margin: f64,
+    /// The largest margin, a fraction of the band: a band shrunk further only ties the mass
+    /// closer to a forecast that may be wrong by more than the band (150 km/h and El Centro
+    /// rows, 0.3-0.6 swept).
+    pub max_margin: f64,
+    /// The weight of the plan's jerk term (j dt)^2 against its comfort term a^2: a small
+    /// regularisation that makes the program strongly convex (not tuned).
+    pub jerk_weight: f64,
+    /// The weight of the plan's acceleration beyond a_max against its comfort term: the peak
+    /// above a_max costs this many times the comfort of the same acceleration (the section 6.5
+    /// rows).
+    pub excess_acceleration_weight: f64,
+    /// The weight of the plan's jerk beyond `control.maxJerk`, as `jerk_weight` (the section
+    /// 6.5 rows).
+    pub excess_jerk_weight: f64,
+    /// The leak of the plan's jerk past `control.maxJerk` that is cut at the bound, a fraction of
+    /// it: the program holds the bound by a penalty; a plan that needs more keeps the need
+    /// beyond this leak (the section 6.5 rows: 0.7 % leaked at a bound of 15 m/s^3; El Centro
+    /// needs hundreds of m/s^3 and reached 4 000 m/s^2 with the jerk clamped at the bound).
+    pub jerk_leakage: f64,
+    /// The weight of the plan's excursion beyond the band: an excursion of the whole half
+    /// band costs this many times a_max^2 of comfort (the section 6.5 rows).
+    pub band_weight: f64,
+    /// The weight of the plan's rate term v^2 in the ride's tracking of the still height, a
+    /// multiple of omega^2 (2 is the critically damped LQ follower a^2 + 2 omega^2 v^2 +
+    /// omega^4 y^2; more holds the mass still in space where the band lets it, a skyhook). 32
+    /// on the section 6.5 rows with the default ride frequency (2-512 swept: 2 gives 0.85
+    /// m/s^2 on TAP017 EW at 218 km/h, 32 gives 0.55).
+    pub rate_weight: f64,
+    /// How long the estimate of the ground's recent velocity remembers it (s): the margin
+    /// against the ground's unknown future follows that velocity, so that it fades once the
+    /// ground rests (the pulse placements).
+    pub rest_fade: f64,
+    /// The r.m.s. ground velocity from which the ground counts as wholly moving (m/s): below
+    /// it the margin against the ground's unknown future shrinks in proportion (the pulse
+    /// placements and the noisy rows).
+    pub moving_velocity: f64,
+    /// The authority of the backstop, a multiple of the reactive rule's B (the section 6.5 rows
+    /// and El Centro 1940 rows).
+    pub backstop_authority: f64,
+    /// The predominant circular frequency omega_g (rad/s) of the tower estimator's Kanai-Tajimi
+    /// ground model: the forecast's ground acceleration rings down at it (the section 6.5 rows,
+    /// 2-15.6 swept: Kanai's firm-soil 15.6 rad/s forgets the acceleration of TAP017's long
+    /// period motion in a tenth of a second and doubles a_v,max there).
+    pub ground_frequency: f64,
+    /// The ground model's damping ratio zeta_g (the section 6.5 rows, 0.3-0.9 swept; Kanai's 0.6).
+    pub ground_damping: f64,
+    /// The intensity S0 of the ground model's bedrock white noise ((m/s^2)^2 s/rad): with the
+    /// input noise, how fast the estimate follows the samples (the section 6.5 rows and their
+    /// noisy variants, 0.02-20 swept).
+    pub ground_intensity: f64,
+    /// The period of the estimator's samples of the tower inputs (s), on its own grid from the
+    /// start: the value of the importer's input pieces there, whatever the communication and
+    /// internal steps (the section 6.5 rows' communication step).
+    pub sample_period: f64,
+    /// The standard deviation of the noise on each tower-input sample the estimator assumes (m;
+    /// `control.inputNoise`): a measured tower displacement (the demo and pulse rows and their
+    /// noisy variants).
+    pub input_noise: f64,
+}
+
+impl Default for PreviewTuning {
+    fn default() -> Self {
+        PreviewTuning {
+            knots: 16,
+            forecast_drift: 0.15,
+            min_margin: 0.04,
+            max_margin: 0.4,
+            jerk_weight: 0.01,
+            excess_acceleration_weight: 100.0,
+            excess_jerk_weight: 100.0,
+            jerk_leakage: 0.25,
+            band_weight: 1e6,
+            rate_weight: 32.0,
+            rest_fade: 0.1,
+            moving_velocity: 0.05,
+            backstop_authority: 5.0,
+            ground_frequency: 3.0,
+            ground_damping: 0.6,
+            ground_intensity: 0.2,
+            sample_period: 0.005,
+            input_noise: INPUT_NOISE,
+        }
+    }
+}
+
+impl PreviewTuning {
+    /// Checks each value against its range: the input noise against the FMU's, the others
+    /// against what the layer's design admits.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ranges::INPUT_NOISE.check(self.input_noise)?;
+        count("control.preview.knots", self.knots, 2, 256)?;
+        // Each value in an open interval (low, high).
+        let values = [
+            ("control.preview.minMargin", self.min_margin, 0.0, 1.0),
+            ("control.preview.maxMargin", self.max_margin, 0.0, 1.0),
+            ("control.preview.groundDamping", self.ground_damping, 0.0, 1.0),
+            ("control.preview.jerkWeight", self.jerk_weight, 0.0, 1e6),
+            ("control.preview.excessAccelerationWeight", self.excess_acceleration_weight, 0.0, 1e12),
+            ("control.preview.excessJerkWeight", self.excess_jerk_weight, 0.0, 1e12),
+            ("control.preview.bandWeight", self.band_weight, 0.0, 1e15),
+            ("control.preview.jerkLeakage", self.jerk_leakage, -1e-300, 1e6),
+            ("control.preview.rateWeight", self.rate_weight, 0.0, 1e12),
+            ("control.preview.forecastDrift", self.forecast_drift, 0.0, 1e6),
+            ("control.preview.restFade", self.rest_fade, 0.0, 1e6),
+            ("control.preview.movingVelocity", self.moving_velocity, 0.0, 1e6),
+            ("control.preview.backstopAuthority", self.backstop_authority, 0.0, 1e6),
+            ("control.preview.groundFrequency", self.ground_frequency, 0.0, 1e6),
+            ("control.preview.groundIntensity", self.ground_intensity, 0.0, 1e6),
+            ("control.preview.samplePeriod", self.sample_period, 0.0, 1e3),
+        ];
+        for (name, value, low, high) in values {
+            if !(value > low && value < high) {
+                return Err(ParameterError { name, value, allowed: format!("({low}, {high})") });
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Guide-rail irregularity (section 6, FRA class 6 PSD).
@@ -177,6 +316,8 @@ pub struct Parameters {
 pub const PREVIEW_HORIZON: f64 = 0.4;
 /// The default natural frequency of the predictive layer's ride target (Hz).
 pub const RIDE_FREQUENCY: f64 = 0.8;
+/// The default noise on each tower-input sample the predictive layer's estimator assumes (m).
+pub const INPUT_NOISE: f64 = 1e-4;
 /// Largest number of Galerkin modes accepted.
 pub const MAX_MODES: usize = 1024;
 /// Largest number of moving masses accepted.
@@ -239,6 +380,7 @@ impl Parameters {
                 preview_horizon: PREVIEW_HORIZON,
                 max_jerk: 40.0,
                 ride_frequency: RIDE_FREQUENCY,
+                preview: PreviewTuning::default(),
             },
             track: TrackParameters {
                 irregularity: false,
@@ -374,6 +516,7 @@ impl Parameters {
         for (range, value) in reals {
             range.check(value)?;
         }
+        c.preview.validate()?;
         count("bridge.modes", b.modes, 1, MAX_MODES)?;
         count("train.cars", t.cars, 1, MAX_MASSES / 2)?;
         count("train.massesPerCar", t.masses_per_car, 1, 2)?;

@@ -51,13 +51,20 @@ const FLOORS: &[&[&str]] = &[
         "newmark",
         "parameter_ranges",
         "ground_motion",
-        "preview::tuning",
-        "preview::viability",
+        "preview::ride_program",
     ],
     // The parameters (Tables 1-3).
     &["parameters"],
     // What the parameters make: the cable, the rail, the controller's contract.
-    &["cable", "irregularity", "control::limits", "control::lqr", "control::plan", "control::rule"],
+    &[
+        "cable",
+        "irregularity",
+        "control::limits",
+        "control::lqr",
+        "control::plan",
+        "control::rule",
+        "preview::tower_estimate",
+    ],
     &["beam", "control"],
     // The mass, the grid and its step, the towers' and the guideway's forecasts.
     &["vehicle", "time_grid", "preview::tower_forecast", "preview::guideway_forecast"],

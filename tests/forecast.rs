@@ -3,7 +3,8 @@
 //! state at several times of the crossing and compared with the guideway the run then meets.
 use maglev_bridge::beam::SupportMotion;
 use maglev_bridge::ground_motion::TowerInputs;
-use maglev_bridge::preview::tower_forecast::vertical_forecast;
+use maglev_bridge::preview::tower_estimate::GroundModel;
+use maglev_bridge::preview::tower_forecast::TowerKnowledge;
 use maglev_bridge::preview::{GuidewayForecast, MovingLoad};
 use maglev_bridge::{LinearInput, Parameters, Simulation};
 
@@ -75,9 +76,12 @@ fn with_the_ground_still_the_forecast_meets_the_guideway_to_a_millimetre_at_the_
 fn under_a_steady_vertical_rise_of_the_towers_the_forecast_carries_the_line() {
     // Both towers rise at 20 mm/s (the right one with the wave passage's lag): known ahead to
     // the horizon, so the forecast must meet the guideway as under still ground, with the
-    // guideway rising 8 mm over the horizon besides the beam's own motion.
+    // guideway rising 8 mm over the horizon besides the beam's own motion. The layer (rule base
+    // on) keeps the estimate of the towers' motion that the forecast reads; the rise starts 3 s
+    // before the train enters, the time its estimator takes to learn a ramp that starts at once.
     let mut p = Parameters::mg1();
-    p.train.entry_time = 0.5;
+    p.train.entry_time = 3.0;
+    p.control.constraints = true;
     let (knot, knots, rate) = (0.025, 16, 0.02);
     let mut sim = Simulation::new(p.clone()).unwrap();
     let k = sim.mass_count();
@@ -93,18 +97,15 @@ fn under_a_steady_vertical_rise_of_the_towers_the_forecast_carries_the_line() {
         }
     };
     let (mut worst_last, mut largest_change) = (0.0f64, 0.0f64);
-    for start in [1.0, 1.6, 2.2, 2.8] {
+    for start in [3.5, 4.1, 4.7, 5.3] {
         advance(&mut sim, start);
         let t = sim.time();
         let loads = moving_loads(&sim);
         let state = sim.state();
-        let line = |ahead: f64| {
-            if ahead > 0.0 {
-                vertical_forecast(&state.vertical, t, ahead)
-            } else {
-                state.support
-            }
-        };
+        let model = GroundModel::of(&p.control.preview);
+        let estimate = &state.preview.as_ref().expect("the layer's state").ground.vertical;
+        let knowledge = TowerKnowledge { inputs: &state.vertical, estimate, model: &model };
+        let line = |ahead: f64| if ahead > 0.0 { knowledge.motion_ahead(t, ahead) } else { state.support };
         forecast
             .run(sim.beam(), (&state.q, &state.qd), &loads, p.train.speed, (|_| 0.0, line), |_| (0.0, 0.0));
         let now: Vec<f64> = (0..k).map(|j| guideway(&sim, j)).collect();

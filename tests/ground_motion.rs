@@ -188,9 +188,10 @@ fn the_inputs_rest_is_tracked_through_held_values_rates_and_reverts() {
 fn with_the_ground_at_rest_the_predictive_layer_keeps_only_the_margin_between_knots() {
     // The margin against the ground's unknown future fades once the inputs rest: on a crossing
     // with the ground still the band (dh = 0.02 m) is never approached by the free run
-    // (0.142-0.167 m), and the predictive rule base with the LQR's comfort target
-    // (control.rideFrequency = 0) gives the free run's maxima bit for bit. With the default ride
-    // target the masses use the band to ride stiller than the free run, and hold it.
+    // (0.142-0.167 m). The predictive layer without the still-height tracking
+    // (control.rideFrequency = 0: comfort and band alone) rides stiller than the free run
+    // (0.182 against 0.238 m/s^2 measured); with the default ride target the masses use the
+    // band to ride stiller still (0.025), and hold it.
     let mut free = Parameters::mg1();
     free.train.entry_time = 0.5;
     let mut lqr_target = free.clone();
@@ -205,9 +206,9 @@ fn with_the_ground_at_rest_the_predictive_layer_keeps_only_the_margin_between_kn
         "a_v,max free {} predictive {} with the ride target {} (gap {}-{} m)",
         a.max_acceleration, b.max_acceleration, c.max_acceleration, c.min_gap, c.max_gap
     );
-    assert!(a.max_acceleration == b.max_acceleration && a.min_gap == b.min_gap && a.max_gap == b.max_gap);
+    assert!(b.max_acceleration < a.max_acceleration && b.min_gap >= 0.13 && b.max_gap <= 0.17);
     assert_eq!(lqr_target.state().exceedances.iter().sum::<u64>(), 0);
-    assert!(c.max_acceleration < 0.5 * a.max_acceleration);
+    assert!(c.max_acceleration < 0.5 * b.max_acceleration);
     assert!(c.min_gap >= 0.13 && c.max_gap <= 0.17);
     assert_eq!(ride.state().exceedances.iter().sum::<u64>(), 0);
 }

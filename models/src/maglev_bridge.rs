@@ -72,8 +72,9 @@ pub const SCENARIO_ENTRY_TIME: f64 = 0.5;
 /// reported quantities and `solver.exactBeam` on another; 4: both; 5: the predictive
 /// constraint layer's parameters and its count of plans that failed; 6: the first-order hold of
 /// inputs given without their derivative, and since when the tower inputs rest; 7: the predictive
-/// layer's ride target; 8: the towers' vertical inputs and motion).
-const STATE_VERSION: u32 = 8;
+/// layer's ride target; 8: the towers' vertical inputs and motion; 9: the predictive layer's
+/// tuning and its estimate of the towers' motion).
+const STATE_VERSION: u32 = 9;
 
 /// The default scenario's parameters: MG-1 at v_res,1, wave speed 1000 m/s, wave passage.
 pub fn scenario() -> Parameters {
@@ -456,6 +457,12 @@ fn controller_parameters(t: &mut TableBuilder) {
         si::HZ,
         "Natural frequency of the predictive layer's ride target: rest at the height the band ahead admits with the least excursion (0: the LQR's comfort target)",
         (|p| p.control.ride_frequency, |p, v| p.control.ride_frequency = v),
+    );
+    t.real(
+        ranges::INPUT_NOISE,
+        si::M,
+        "Standard deviation of the noise on each tower-input sample that the predictive layer's estimator of the towers' motion assumes",
+        (|p| p.control.preview.input_noise, |p, v| p.control.preview.input_noise = v),
     );
 }
 

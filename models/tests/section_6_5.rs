@@ -90,7 +90,7 @@ fn the_paper_band_is_held_and_every_mass_returns_to_rule_1() {
         let m = &sim.state().maxima;
         println!(
             "dh = 0.02 m, preview {horizon} s: a_v,max {:.4} m/s^2, gap {:.4}-{:.4} m, F_c up to {:.0} N, \
-             {:.3} mass-s beyond a_max, {} plans failed",
+             {:.3} mass-s beyond a_max, {} mass-steps of plans leaving the band",
             m.max_acceleration,
             m.min_gap,
             m.max_gap,
@@ -191,9 +191,9 @@ fn the_predictive_rule_base_converges_in_the_step_like_the_free_run() {
 #[test]
 fn the_backstop_holds_the_band_where_the_ground_strays_from_the_forecast() {
     // El Centro 1940 N-S at c = 1000 m/s from an entry at 4 s: the strongest shaking, 1-2 Hz,
-    // which the layer's extrapolation of the towers misses by centimetres over the horizon; the
-    // plans alone let the gap out of the band by up to 0.7 mm (no plan failed). The backstop
-    // (the gap rule at five times the reactive authority) keeps it in.
+    // which the layer's estimate of the towers cannot foresee (centimetres over the horizon);
+    // plans that leave the band are counted (1 734 mass-steps). The backstop (the gap rule at
+    // five times the reactive authority) keeps the gap in.
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/IELC180.AT2");
     let r = read_peer(&std::fs::read_to_string(path).unwrap()).unwrap();
     let mut p = demo(0.02, PREDICTIVE);
@@ -201,7 +201,7 @@ fn the_backstop_holds_the_band_where_the_ground_strays_from_the_forecast() {
     let (sim, _) = run(&p, &r);
     let m = &sim.state().maxima;
     println!(
-        "El Centro, entry 4 s: a_v,max {:.3} m/s^2, gap {:.7}-{:.7} m, {} plans failed",
+        "El Centro, entry 4 s: a_v,max {:.3} m/s^2, gap {:.7}-{:.7} m, {} mass-steps of plans leaving the band",
         m.max_acceleration,
         m.min_gap,
         m.max_gap,

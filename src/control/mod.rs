@@ -34,7 +34,7 @@
 //! the jerk J and the LQR+PID loop takes over (rule 1).
 //!
 //! With the predictive layer the acceleration is the plan's, and the gap rule above stays as a
-//! backstop with the authority the plan names (`Plan::Moves::backstop`), reached at once: it
+//! backstop with the authority the plan names (`Plan::Follow::backstop`), reached at once: it
 //! binds only where the guideway strays from the layer's forecast so far that the gap would
 //! otherwise leave the band within a few steps.
 

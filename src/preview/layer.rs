@@ -3,18 +3,16 @@
 //! `preview` say how).
 
 use super::guideway_forecast::{GuidewayForecast, MovingLoad};
-use super::tower_forecast::{separation_forecast, vertical_forecast};
-use super::tuning::{
-    BACKSTOP_AUTHORITY, BAND_MARGIN, CEILING, FORECAST_DRIFT, JERK_PEAK_ALLOWANCE, MAX_MARGIN, MIN_MARGIN,
-    PREVIEW_KNOTS, REST_FADE, REST_RESERVE,
-};
-use super::viability::{Corridor, Reach, ViabilityKernel, ANY_MOVE};
+use super::ride_program::{RidePlan, RideProgram, RideRequest, RideWeights};
+use super::tower_estimate::{Discretisations, GroundEstimate, GroundModel};
+use super::tower_forecast::TowerKnowledge;
 use crate::beam::{SupportMotion, SuspendedBeam};
 use crate::control::{ConstraintLimits, Plan};
 use crate::ground_motion::TowerMotion;
 use crate::irregularity::RailProfile;
-use crate::parameters::ControlParameters;
+use crate::parameters::{ControlParameters, PreviewTuning};
 use crate::vehicle::MassState;
+use serde::{Deserialize, Serialize};
 
 /// What the layer reads of the model at a grid node: the beam and its modal state, the masses
 /// and their loads, the towers' inputs, the rail, the train's motion and the control.
@@ -39,6 +37,8 @@ pub(crate) struct PreviewView<'a> {
     pub ground: &'a TowerMotion,
     /// The towers' inputs so far, vertical.
     pub vertical: &'a TowerMotion,
+    /// The layer's estimates of the tower inputs.
+    pub estimate: &'a GroundEstimate,
     /// The towers' vertical motion the modal state is measured from.
     pub support: SupportMotion,
     /// The rail profile.
@@ -47,223 +47,251 @@ pub(crate) struct PreviewView<'a> {
     pub control: &'a ControlParameters,
     /// The rule base's limits (the backstop's authority is a multiple of its B).
     pub limits: &'a ConstraintLimits,
-    /// The internal step (s).
-    pub step: f64,
 }
 
-/// The layer's forecast, kernel and per-step buffers.
+/// What the layer carries from step to step in the model's state: its estimate of the towers'
+/// motion, each mass's last plan (where the next program starts) and the word it holds.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PreviewState {
+    /// The estimates of the tower inputs.
+    pub ground: GroundEstimate,
+    /// The jerks of each mass's last plan, K per mass (m/s^3).
+    pub jerks: Vec<f64>,
+    /// Each mass's word from the last plan, held until the next sample.
+    pub plans: Vec<Plan>,
+    /// The samples taken when the layer last planned (none yet: `None`).
+    pub planned_at: Option<u64>,
+}
+
+impl PreviewState {
+    /// Whether every number of the state is finite.
+    pub fn is_finite(&self) -> bool {
+        self.ground.is_finite() && self.jerks.iter().all(|j| j.is_finite())
+    }
+}
+
+/// The layer's forecast, program and per-step buffers.
 #[derive(Clone, Debug)]
 pub(crate) struct PreviewLayer {
+    tuning: PreviewTuning,
+    /// The ground model of the tower estimates over the communication steps met so far.
+    steps: Discretisations,
     forecast: GuidewayForecast,
-    kernel: ViabilityKernel,
+    program: RideProgram,
     loads: Vec<MovingLoad>,
-    tube: Vec<Corridor>,
     /// The half-band left at each knot this step (m).
     half_bands: Vec<f64>,
-    /// Where each mass's two least-peak searches (within the jerk reach, any moves) ended last
-    /// step: where they start (their results do not depend on it).
-    hints: Vec<[Option<u32>; 2]>,
-    /// This step's plan of each mass.
-    plans: Vec<Plan>,
-}
-
-/// One mass's situation for its plan: its state, what the forecast gives under it, the limits.
-#[derive(Clone, Copy, Debug)]
-struct MassOutlook<'a> {
-    /// The mass now.
-    state: &'a MassState,
-    /// The guideway rate forecast under it at the horizon (m/s).
-    final_rate: f64,
-    /// The half-band left at the horizon (m).
-    final_half: f64,
-    /// The floor of the least peak (m/s^2).
-    floor: f64,
-    /// What the jerk bound lets it reach.
-    reach: Reach,
+    /// One mass's band at each knot (m).
+    band: Vec<(f64, f64)>,
 }
 
 impl PreviewLayer {
-    /// The layer for `beam` and `masses` masses with a gap band of half-width `band` (m) and a
-    /// horizon of `horizon` seconds.
-    pub fn new(beam: &SuspendedBeam, masses: usize, band: f64, horizon: f64) -> Self {
-        let knot = horizon / PREVIEW_KNOTS as f64;
+    /// The layer of `control` for `beam` and `masses` masses.
+    pub fn new(beam: &SuspendedBeam, masses: usize, control: &ControlParameters) -> Self {
+        let tuning = control.preview.clone();
+        let knots = tuning.knots;
+        let knot = control.preview_horizon / knots as f64;
+        let weights = RideWeights {
+            jerk: tuning.jerk_weight,
+            excess_acceleration: tuning.excess_acceleration_weight,
+            excess_jerk: tuning.excess_jerk_weight,
+            band: tuning.band_weight,
+            rate: tuning.rate_weight,
+        };
         PreviewLayer {
-            half_bands: vec![band; PREVIEW_KNOTS],
-            forecast: GuidewayForecast::new(beam, knot, PREVIEW_KNOTS, masses),
-            kernel: ViabilityKernel::new(knot, PREVIEW_KNOTS),
+            steps: Discretisations::new(GroundModel::of(&tuning)),
+            half_bands: vec![control.gap_band; knots],
+            band: vec![(0.0, 0.0); knots],
+            forecast: GuidewayForecast::new(beam, knot, knots, masses),
+            program: RideProgram::new(knot, knots, weights, masses),
             loads: vec![MovingLoad { position: 0.0, load: 0.0 }; masses],
-            tube: vec![Corridor::default(); PREVIEW_KNOTS],
-            hints: vec![[None; 2]; masses],
-            plans: vec![Plan::Reactive; masses],
+            tuning,
         }
     }
 
-    /// The last step's plan of each mass.
-    pub fn plans(&self) -> &[Plan] {
-        &self.plans
+    /// The layer's state at `time` for `masses` masses: the towers at rest, no plans yet.
+    pub fn state_at_rest(&self, time: f64, masses: usize) -> PreviewState {
+        PreviewState {
+            ground: GroundEstimate::at_rest(self.steps.model(), time),
+            jerks: vec![0.0; masses * self.tuning.knots],
+            plans: vec![Plan::Reactive; masses],
+            planned_at: None,
+        }
     }
 
-    /// Plans every mass's first move from the model at the node of `view` (see the module
-    /// docs of `preview`).
-    pub fn plan(&mut self, view: &PreviewView<'_>) {
+    /// Whether `state` is one of this layer for `masses` masses.
+    pub fn fits(&self, state: &PreviewState, masses: usize) -> bool {
+        state.jerks.len() == masses * self.tuning.knots && state.plans.len() == masses && state.is_finite()
+    }
+
+    /// Takes the samples due up to `time` into `estimate`, each the value there of the towers'
+    /// current input pieces (`horizontal`, `vertical`; the right ones only when the right tower
+    /// has inputs of its own). The samples are taken every `PreviewTuning::sample_period` on the
+    /// layer's own grid, at the first node at or after each: neither the internal step nor how
+    /// an importer cuts a piece into communication steps changes what the layer knows.
+    pub fn measure(
+        &mut self,
+        estimate: &mut GroundEstimate,
+        time: f64,
+        horizontal: &TowerMotion,
+        vertical: &TowerMotion,
+    ) {
+        let period = self.tuning.sample_period;
+        let lagged = horizontal.lag().is_some();
+        loop {
+            let due = estimate.next_sample(period);
+            if due > time + SAMPLE_TOLERANCE {
+                return;
+            }
+            let ((left, _), (right, _)) = horizontal.motion_at(due);
+            let ((left_vertical, _), (right_vertical, _)) = vertical.motion_at(due);
+            let [left_estimate, right_estimate] = &mut estimate.horizontal;
+            let [left_vertical_estimate, right_vertical_estimate] = &mut estimate.vertical;
+            let channels = [
+                (left_estimate, left, true),
+                (right_estimate, right, !lagged),
+                (left_vertical_estimate, left_vertical, true),
+                (right_vertical_estimate, right_vertical, !lagged),
+            ];
+            for (channel, value, measured) in channels {
+                if measured {
+                    channel.measure(&mut self.steps, due, value);
+                }
+            }
+            estimate.samples += 1;
+        }
+    }
+
+    /// Plans every mass's moves until the next sample from the model at the node of `view` into
+    /// `plans`, each program starting from the mass's last plan in `jerks` (see the module docs
+    /// of `preview`).
+    pub fn plan(&mut self, view: &PreviewView<'_>, jerks: &mut [f64], plans: &mut [Plan]) {
         let (speed, span) = (view.speed, view.beam.span);
-        let horizon = self.forecast.knot() * PREVIEW_KNOTS as f64;
+        let knots = self.tuning.knots;
+        let horizon = self.forecast.knot() * knots as f64;
         // A mass on the span or within the horizon of its ends has a plan; one that has left
         // them behind returns to the LQR's comfort target at the jerk bound.
         let planned = |x: f64| x + speed * horizon >= 0.0 && x <= span + speed * horizon;
         let limits = view.limits;
-        let release =
-            Plan::Release { backstop: limits.max_acceleration.max(BACKSTOP_AUTHORITY * limits.braking) };
+        let authority = self.tuning.backstop_authority;
+        let release = Plan::Release { backstop: limits.max_acceleration.max(authority * limits.braking) };
         let unplanned = |x: f64| if x > span { release } else { Plan::Reactive };
         if !view.offsets.iter().any(|offset| planned(view.front - offset)) {
-            for (plan, offset) in self.plans.iter_mut().zip(view.offsets) {
+            for (plan, offset) in plans.iter_mut().zip(view.offsets) {
                 *plan = unplanned(view.front - offset);
             }
             return;
         }
-        let activity = self.forecast_guideway(view);
-        // Under resting ground a plan that a_max does not certify starts from a reserve.
-        let reserve = REST_RESERVE + (1.0 - REST_RESERVE) * activity;
-        for k in 0..view.offsets.len() {
+        self.forecast_guideway(view);
+        for (k, plan) in jerks.chunks_exact_mut(knots).enumerate() {
             let x = self.loads[k].position;
-            self.plans[k] = if planned(x) { self.plan_mass(k, view, reserve) } else { unplanned(x) };
+            plans[k] = if planned(x) {
+                self.plan_mass(k, view, plan)
+            } else {
+                // A mass out of reach starts its next plan afresh.
+                plan.fill(0.0);
+                unplanned(x)
+            };
         }
     }
 
     /// Forecasts the guideway under every mass and shrinks the band ahead by the forecast's
-    /// margins; returns the ground's activity (1 while the inputs move, fading once they rest).
-    fn forecast_guideway(&mut self, view: &PreviewView<'_>) -> f64 {
+    /// margins.
+    fn forecast_guideway(&mut self, view: &PreviewView<'_>) {
         for (load, (offset, s)) in self.loads.iter_mut().zip(view.offsets.iter().zip(view.masses)) {
             load.position = view.front - offset;
             load.load = (view.beam_load)(s);
         }
-        let (t, ground, vertical, profile) = (view.time, view.ground, view.vertical, view.profile);
-        let support = view.support;
+        let (t, profile, support) = (view.time, view.profile, view.support);
+        let model = self.steps.model();
+        let horizontal = TowerKnowledge { inputs: view.ground, estimate: &view.estimate.horizontal, model };
+        let vertical = TowerKnowledge { inputs: view.vertical, estimate: &view.estimate.vertical, model };
         self.forecast.run(
             view.beam,
             view.modal,
             &self.loads,
             view.speed,
             (
-                |ahead| separation_forecast(ground, t, ahead),
-                |ahead| if ahead > 0.0 { vertical_forecast(vertical, t, ahead) } else { support },
+                |ahead| horizontal.separation_ahead(t, ahead),
+                |ahead| if ahead > 0.0 { vertical.motion_ahead(t, ahead) } else { support },
             ),
             |x| profile.at(x),
         );
         let band = view.control.gap_band;
-        // The inputs whose future is unknown rest once both components do.
-        let rest = ground.at_rest_for(t).min(vertical.at_rest_for(t));
-        let activity = libm::exp(-rest / REST_FADE);
+        let activity = self.activity(view);
         let knot = self.forecast.knot();
         for (j, half) in self.half_bands.iter_mut().enumerate() {
-            *half = band - margin(band, (j + 1) as f64 * knot, activity);
+            *half = band - margin(&self.tuning, band, (j + 1) as f64 * knot, activity);
         }
-        activity
     }
 
-    /// The plan of mass k: the moves of least peak that keep its band ahead, within the jerk
-    /// bound unless that costs more than `JERK_PEAK_ALLOWANCE` times the least peak, and its
-    /// ride target; with a floor of `reserve` a_max where a_max does not certify every move.
-    fn plan_mass(&mut self, k: usize, view: &PreviewView<'_>, reserve: f64) -> Plan {
-        fill_tube(&mut self.tube, self.forecast.heights(k), &self.half_bands);
+    /// The ground's activity: the recent r.m.s. of the estimated velocity of the inputs whose
+    /// future is unknown (the left ones, and the right ones without a lag) over
+    /// `moving_velocity`, at most 1; a continuous function of the samples.
+    fn activity(&self, view: &PreviewView<'_>) -> f64 {
+        let estimate = view.estimate;
+        let inputs = if view.ground.lag().is_some() { 1 } else { 2 };
+        let recent = estimate.horizontal[..inputs]
+            .iter()
+            .chain(&estimate.vertical[..inputs])
+            .map(|channel| channel.recent_velocity())
+            .fold(0.0, f64::max);
+        (recent / self.tuning.moving_velocity).min(1.0)
+    }
+
+    /// The plan of mass k: the program's ride from its state through the band ahead, from its
+    /// last plan `jerks`; the move is the plan's acceleration at the end of the step.
+    fn plan_mass(&mut self, k: usize, view: &PreviewView<'_>, jerks: &mut [f64]) -> Plan {
         let control = view.control;
+        let heights = self.forecast.heights(k);
+        for ((band, &z), &half) in self.band.iter_mut().zip(heights).zip(&self.half_bands) {
+            *band = (z - half, z + half);
+        }
         let a_max = control.max_acceleration;
         let s = &view.masses[k];
-        // A plan within the jerk bound: its first move within max_jerk dt of the acceleration
-        // now, its later ones within max_jerk t.
-        let reach = Reach { now: s.acceleration, jerk: control.max_jerk, first: view.step };
-        let mut outlook = MassOutlook {
-            state: s,
-            final_rate: self.forecast.final_rate(k),
-            final_half: self.half_bands[PREVIEW_KNOTS - 1],
-            floor: a_max,
-            reach,
+        let last_half = self.half_bands[self.tuning.knots - 1];
+        let (lowest, highest) = self
+            .band
+            .iter()
+            .fold((f64::NEG_INFINITY, f64::INFINITY), |(lo, hi), b| (lo.max(b.0), hi.min(b.1)));
+        let request = RideRequest {
+            start: [s.displacement, s.velocity, s.acceleration],
+            band: &self.band,
+            still: 0.5 * (lowest + highest),
+            final_rates: stoppable_rates(self.forecast.final_rate(k), a_max, last_half),
+            max_acceleration: a_max,
+            max_jerk: control.max_jerk,
+            half_band: control.gap_band,
+            ride_frequency: 2.0 * std::f64::consts::PI * control.ride_frequency,
         };
-        let start = [s.displacement, s.velocity];
-        let rates = |peak: f64| stoppable_rates(outlook.final_rate, peak, outlook.final_half);
-        if reserve < 1.0 && !self.kernel.every_move_admissible(start, &self.tube, rates(a_max), a_max, reach)
-        {
-            outlook.floor = reserve * a_max;
-        }
-        let Some((peak, (low, high))) = self.least_peak_moves(k, &outlook, a_max) else {
-            return Plan::Failed;
-        };
-        let ride = (control.ride_frequency > 0.0)
-            .then(|| ride_target(&self.tube, (s.displacement, s.velocity), control.ride_frequency, a_max));
-        let backstop = peak.max(BACKSTOP_AUTHORITY * view.limits.braking);
-        let change = reach.jerk * view.step;
-        let (near_low, near_high) = (reach.now - change, reach.now + change);
-        if high >= near_low && low <= near_high {
-            return Plan::Moves { low, high, ride, backstop };
-        }
-        let (low, high) =
-            self.moves_in_reach(k, &outlook, peak, (near_low, near_high), (low, high), control.gap_band);
-        Plan::Moves { low, high, ride, backstop }
-    }
-
-    /// The least peak and its first moves for mass k within the jerk bound; if a plan of any
-    /// moves needs less than its peak over `JERK_PEAK_ALLOWANCE` (above a_max), the gap's
-    /// safety wins over the jerk bound and that plan of the least peak is taken.
-    fn least_peak_moves(
-        &mut self,
-        k: usize,
-        outlook: &MassOutlook<'_>,
-        a_max: f64,
-    ) -> Option<(f64, (f64, f64))> {
-        let s = outlook.state;
-        let start = [s.displacement, s.velocity];
-        let rates = |peak: f64| stoppable_rates(outlook.final_rate, peak, outlook.final_half);
-        let (kernel, tube) = (&mut self.kernel, &self.tube);
-        let [smooth_hint, any_hint] = &mut self.hints[k];
-        let peaks = (outlook.floor, CEILING);
-        let smooth = kernel.least_peak(start, tube, rates, peaks, outlook.reach, smooth_hint);
-        let cheaper = |kernel: &mut ViabilityKernel, peak: f64| {
-            let below = peak / JERK_PEAK_ALLOWANCE;
-            below > a_max && kernel.first_moves(start, tube, rates(below), below, ANY_MOVE).is_some()
-        };
-        match smooth {
-            Some((peak, moves)) if peak <= a_max || !cheaper(kernel, peak) => Some((peak, moves)),
-            _ => kernel.least_peak(start, tube, rates, peaks, ANY_MOVE, any_hint),
-        }
-    }
-
-    /// The plan's moves (`low`, `high`) are out of the jerk bound's reach `near` (a new forecast
-    /// moved them): the margins against forecast error may yield for the step, the band itself
-    /// may not. The moves that keep the band less `BAND_MARGIN` at the plan's `peak` contain the
-    /// plan's; the jerk bound takes what it reaches of them, or their nearest move.
-    fn moves_in_reach(
-        &mut self,
-        k: usize,
-        outlook: &MassOutlook<'_>,
-        peak: f64,
-        (near_low, near_high): (f64, f64),
-        (low, high): (f64, f64),
-        band: f64,
-    ) -> (f64, f64) {
-        let s = outlook.state;
-        let half = band * (1.0 - BAND_MARGIN);
-        fill_tube(&mut self.tube, self.forecast.heights(k), &[half; PREVIEW_KNOTS]);
-        let band_rates = stoppable_rates(outlook.final_rate, peak, half);
-        match self.kernel.first_moves([s.displacement, s.velocity], &self.tube, band_rates, peak, ANY_MOVE) {
-            Some((wide_low, wide_high)) => {
-                (near_low.clamp(wide_low, wide_high), near_high.clamp(wide_low, wide_high))
-            }
-            None => (low, high),
+        let RidePlan { first_jerk, peak, band_excess, .. } = self.program.solve(k, &request, jerks);
+        Plan::Follow {
+            jerk: held_jerk(first_jerk, control.max_jerk, self.tuning.jerk_leakage),
+            backstop: peak.max(self.tuning.backstop_authority * view.limits.braking),
+            leaves_band: band_excess > self.tuning.min_margin,
         }
     }
 }
+
+/// A sample due this close after a node (s) is taken there: importers' communication points
+/// and the grid's nodes differ from the sample grid in their last bits.
+const SAMPLE_TOLERANCE: f64 = 1e-9;
 
 /// The margin (m) at `ahead` seconds for a band of half-width `band`, the part against the
 /// ground's unknown future weighted by `activity` (1 while the ground moves).
-fn margin(band: f64, ahead: f64, activity: f64) -> f64 {
-    (MIN_MARGIN * band + activity * 0.5 * FORECAST_DRIFT * ahead * ahead).min(MAX_MARGIN * band)
+fn margin(tuning: &PreviewTuning, band: f64, ahead: f64, activity: f64) -> f64 {
+    let drift = activity * 0.5 * tuning.forecast_drift * ahead * ahead;
+    (tuning.min_margin * band + drift).min(tuning.max_margin * band)
 }
 
-/// The band around the forecast heights with the half-width of each knot.
-fn fill_tube(tube: &mut [Corridor], heights: &[f64], halves: &[f64]) {
-    for ((corridor, &z), &half) in tube.iter_mut().zip(heights).zip(halves) {
-        *corridor = Corridor { lower: z - half, upper: z + half };
-    }
+/// The jerk a mass takes of its plan's first jerk `planned` under the bound `bound`: the program
+/// holds the bound by a penalty, which leaks; a leak up to `leakage` times the bound is cut at
+/// the bound, and a plan that needs more (the band asks for it) keeps what it needs beyond that,
+/// so that the jerk taken is a continuous, monotone function of the plan's.
+fn held_jerk(planned: f64, bound: f64, leakage: f64) -> f64 {
+    let size = planned.abs();
+    let taken = if size <= bound { size } else { bound + (size - (1.0 + leakage) * bound).max(0.0) };
+    taken.copysign(planned)
 }
 
 /// The rates at the horizon from which a mass can still stop, with `peak` inside what is left
@@ -275,49 +303,20 @@ fn stoppable_rates(final_rate: f64, peak: f64, half: f64) -> (f64, f64) {
     (final_rate.min(0.0) - spare, final_rate.max(0.0) + spare)
 }
 
-/// The ride target (m/s^2) of a mass at `(height, rate)`: a critically damped approach, at
-/// `frequency` (Hz), of rest at the height the `tube` admits with the least excursion, the
-/// middle of [highest lower edge, lowest upper edge] (inside every knot's band if the band ahead
-/// admits a still mass; else the height that leaves it least); clamped to +-`a_max`.
-fn ride_target(tube: &[Corridor], (height, rate): (f64, f64), frequency: f64, a_max: f64) -> f64 {
-    let (lowest, highest) = tube
-        .iter()
-        .fold((f64::NEG_INFINITY, f64::INFINITY), |(lo, hi), c| (lo.max(c.lower), hi.min(c.upper)));
-    let still = 0.5 * (lowest + highest);
-    let omega = 2.0 * std::f64::consts::PI * frequency;
-    (-omega * omega * (height - still) - 2.0 * omega * rate).clamp(-a_max, a_max)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn tube(bands: &[(f64, f64)]) -> Vec<Corridor> {
-        bands.iter().map(|&(lower, upper)| Corridor { lower, upper }).collect()
-    }
-
     #[test]
-    fn the_ride_target_rests_where_every_knot_of_the_band_admits_a_still_mass() {
-        // The band swings from [-0.03, 0.01] to [-0.01, 0.03]: a still mass fits in [-0.01, 0.01]
-        // and its middle, 0, is where the target rests; above it the target pulls down by
-        // omega^2 times the offset, and a rate is damped at 2 omega.
-        let band = tube(&[(-0.03, 0.01), (-0.02, 0.02), (-0.01, 0.03), (-0.02, 0.02)]);
-        let omega = 2.0 * std::f64::consts::PI * 0.8;
-        assert_eq!(ride_target(&band, (0.0, 0.0), 0.8, 0.5), 0.0);
-        let above = ride_target(&band, (0.004, 0.0), 0.8, 0.5);
-        assert!((above + omega * omega * 0.004).abs() < 1e-12, "{above}");
-        let rising = ride_target(&band, (0.0, 0.01), 0.8, 0.5);
-        assert!((rising + 2.0 * omega * 0.01).abs() < 1e-12, "{rising}");
-        assert_eq!(ride_target(&band, (0.2, 0.0), 0.8, 0.5), -0.5, "clamped to a_max");
-    }
-
-    #[test]
-    fn where_the_band_swings_wider_than_itself_the_ride_target_rests_in_the_middle_of_the_swing() {
-        // Highest lower edge 0.01, lowest upper edge -0.01: no still mass keeps the band, and the
-        // height that leaves it least is their middle, 0.
-        let band = tube(&[(-0.03, -0.01), (0.01, 0.05)]);
-        assert_eq!(ride_target(&band, (0.0, 0.0), 1.0, 0.5), 0.0);
-        assert!(ride_target(&band, (-0.001, 0.0), 1.0, 0.5) > 0.0);
+    fn a_leak_past_the_jerk_bound_is_cut_and_a_larger_need_kept_continuously() {
+        assert_eq!(held_jerk(-30.0, 40.0, 0.25), -30.0);
+        assert_eq!(held_jerk(45.0, 40.0, 0.25), 40.0);
+        assert_eq!(held_jerk(-50.0, 40.0, 0.25), -40.0);
+        assert_eq!(held_jerk(60.0, 40.0, 0.25), 50.0);
+        let near = |j: f64| held_jerk(j, 40.0, 0.25);
+        assert!(
+            (near(50.0 + 1e-12) - near(50.0)).abs() <= 2e-12 && (near(40.0 + 1e-12) - 40.0).abs() < 1e-11
+        );
     }
 
     #[test]

@@ -66,12 +66,14 @@ pub(crate) fn correct_mass(
     let free_acceleration = free_newton_step(unit, s, (mass, error), guideway);
     let step = MassStep { start, mass, guideway, nominal_gap, free_acceleration };
     let (kinematics, prescribed) = match rules {
-        Some(rules @ RuleInputs { plan: Some(Plan::Moves { low, high, ride, backstop }), .. }) => {
-            predictive(&rules, ((low, high), ride, backstop), &step, gap_locked)
+        Some(rules @ RuleInputs { plan: Some(Plan::Follow { jerk, backstop, .. }), .. }) => {
+            predictive(&rules, (start.acceleration + jerk * rules.step, backstop), &step, gap_locked)
         }
         Some(rules @ RuleInputs { plan: Some(Plan::Release { backstop }), .. }) => {
-            let any = (f64::NEG_INFINITY, f64::INFINITY);
-            predictive(&rules, (any, None, backstop), &step, gap_locked)
+            // The LQR's comfort target, reached at the jerk bound.
+            let (now, change) = (start.acceleration, rules.max_jerk * rules.step);
+            let target = rules.limits.comfortable(free_acceleration).clamp(now - change, now + change);
+            predictive(&rules, (target, backstop), &step, gap_locked)
         }
         Some(rules) => reactive(&rules, &step, gap_locked),
         None => (mass, None),
@@ -120,36 +122,32 @@ fn free_newton_step(
     free_acceleration
 }
 
-/// Under the predictive layer: the ride target (or the LQR's comfort target), reached at no
-/// more than the jerk bound, inside the plan's admissible `moves` (which win over the jerk
-/// bound: they are the gap's safety). The plan rests on a forecast: where the guideway strays
-/// from it so far that the gap would end the step past the stopping curve of the backstop (of
-/// authority `backstop`), the gap rule with that authority takes the step, as the reactive rule
-/// does with its own.
+/// Under the predictive layer: the plan's acceleration `target`. The plan rests on a forecast:
+/// where the guideway strays from it so far that the gap would end the step past the stopping
+/// curve of the backstop (of authority `backstop`), the gap rule with that authority takes the
+/// step, as the reactive rule does with its own.
 fn predictive(
     rules: &RuleInputs<'_>,
-    ((low, high), ride, backstop): ((f64, f64), Option<f64>, f64),
+    (target, backstop): (f64, f64),
     m: &MassStep<'_>,
     gap_locked: &mut bool,
 ) -> Choice {
     let limits = rules.limits;
-    let target = ride.unwrap_or(limits.comfortable(m.free_acceleration));
-    let change = rules.max_jerk * rules.step;
-    let smooth = target.max(m.start.acceleration - change).min(m.start.acceleration + change);
-    let mut chosen = smooth.max(low).min(high);
+    let mut chosen = target;
     let backstop = limits.backstop(backstop);
     let (h, w) = gap_forecast(&m.mass, m.guideway, m.nominal_gap).at(chosen);
     let outside = h > backstop.max_gap || h < backstop.min_gap;
     *gap_locked |= outside || backstop.violation_coming(h, w);
-    let mut gap_rule = chosen != target;
     let mut kinematics = m.mass;
     if *gap_locked {
         let (steady, (low, high), mean) = stopping_step(&backstop, m, (rules.step, rules.beta), chosen);
         kinematics = steady;
         chosen = mean.max(low).min(high);
-        gap_rule = true;
     }
-    let rule = Rule::of(gap_rule, true, chosen.abs() > limits.max_acceleration);
+    // A plan beyond a_max is one the band asks for (its excess costs more than any comfort):
+    // rule 4, as a stop of the gap rule beyond a_max.
+    let beyond = chosen.abs() > limits.max_acceleration;
+    let rule = Rule::of(*gap_locked || beyond, true, beyond);
     (kinematics, (chosen != m.free_acceleration).then_some((chosen, rule)))
 }
 

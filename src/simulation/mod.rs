@@ -53,7 +53,8 @@ use crate::dot_product::dot;
 use crate::ground_motion::{InputPiece, LinearInput, TowerInputs, TowerMotion};
 use crate::irregularity::RailProfile;
 use crate::parameters::{ParameterError, Parameters};
-use crate::preview::PreviewLayer;
+use crate::preview::tower_estimate::GroundEstimate;
+use crate::preview::{PreviewLayer, PreviewState};
 use crate::time_grid::{internal_step, TimeGrid, MAX_STEPS_PER_CALL};
 use crate::vehicle::{MaglevUnit, MassState};
 use crossing::{FilterState, PointState, Reporting, StateView};
@@ -197,6 +198,9 @@ pub struct DynamicState {
     /// Internal steps in which the predictive layer found no plan for a mass (the reactive
     /// rule base took that step), summed over the masses.
     pub preview_fallbacks: u64,
+    /// The predictive layer's estimate of the towers' motion and its last plans (None without
+    /// the layer).
+    pub preview: Option<PreviewState>,
 }
 
 impl DynamicState {
@@ -220,6 +224,7 @@ impl DynamicState {
             exceedances: vec![0; k],
             filters: FilterState::new(k),
             preview_fallbacks: 0,
+            preview: None,
         }
     }
 }
@@ -316,8 +321,9 @@ impl Simulation {
         };
         let control = &sim.parameters.control;
         if control.constraints && control.preview_horizon > 0.0 {
-            let horizon = control.preview_horizon;
-            sim.preview = Some(PreviewLayer::new(&sim.beam, k, control.gap_band, horizon));
+            let layer = PreviewLayer::new(&sim.beam, k, control);
+            sim.state.preview = Some(layer.state_at_rest(start, k));
+            sim.preview = Some(layer);
         }
         sim.place_masses(start);
         for i in 0..k {
@@ -346,7 +352,12 @@ impl Simulation {
             && s.ground.is_finite()
             && s.vertical.is_finite()
             && s.support.is_finite()
-            && s.maxima.is_finite();
+            && s.maxima.is_finite()
+            && match (&sim.preview, &s.preview) {
+                (Some(layer), Some(state)) => layer.fits(state, k),
+                (None, None) => true,
+                _ => false,
+            };
         let refused = || ParameterError {
             name: "state",
             value: f64::NAN,
@@ -497,9 +508,9 @@ impl Simulation {
                 self.state.time
             )));
         }
-        let inputs = [left.value, left.rate, right.value, right.rate];
-        if inputs.iter().any(|v| !v.is_finite()) {
-            return Err(SolverError::InvalidInput(format!("ground input {inputs:?} is not finite")));
+        let horizontal = [left.value, left.rate, right.value, right.rate];
+        if horizontal.iter().any(|v| !v.is_finite()) {
+            return Err(SolverError::InvalidInput(format!("ground input {horizontal:?} is not finite")));
         }
         let vertical = [left_vertical.value, left_vertical.rate, right_vertical.value, right_vertical.rate];
         if vertical.iter().any(|v| !v.is_finite()) {
@@ -521,7 +532,8 @@ impl Simulation {
         if let Some(&k) = [first, last].iter().find(|&&k| !grid.resolves(k)) {
             return Err(SolverError::TimeStalled { time: grid.node_time(k), step: grid.step });
         }
-        let before = (self.state.ground.piece(), self.state.vertical.piece());
+        let estimate = self.state.preview.as_ref().map(|p| p.ground.clone());
+        let before = (self.state.ground.piece(), self.state.vertical.piece(), estimate);
         self.state.ground.set_inputs(self.state.time, left, right);
         self.state.vertical.set_inputs(self.state.time, left_vertical, right_vertical);
         let mut report = StepReport::default();
@@ -550,7 +562,7 @@ impl Simulation {
         &mut self,
         error: SolverError,
         first: u64,
-        before: (InputPiece, InputPiece),
+        before: (InputPiece, InputPiece, Option<GroundEstimate>),
         report: StepReport,
     ) -> SolverError {
         self.ahead = None;
@@ -561,6 +573,9 @@ impl Simulation {
         } else {
             self.state.ground.revert_to(before.0);
             self.state.vertical.revert_to(before.1);
+            if let (Some(state), Some(estimate)) = (&mut self.state.preview, before.2) {
+                state.ground = estimate;
+            }
         }
         error
     }

@@ -239,7 +239,17 @@ impl Simulation {
 
     /// The predictive layer's plans for the step from the node at t, from a view of the model.
     fn plan_preview(&mut self, t: f64) {
-        let Some(mut layer) = self.preview.take() else { return };
+        let (Some(mut layer), Some(mut memory)) = (self.preview.take(), self.state.preview.take()) else {
+            return;
+        };
+        layer.measure(&mut memory.ground, t, &self.state.ground, &self.state.vertical);
+        // The layer plans once per sample and its word holds until the next: a sampled-data
+        // controller, whatever the internal step.
+        if memory.planned_at == Some(memory.ground.samples) {
+            self.preview = Some(layer);
+            self.state.preview = Some(memory);
+            return;
+        }
         let train = &self.parameters.train;
         let view = PreviewView {
             time: t,
@@ -252,14 +262,16 @@ impl Simulation {
             speed: train.speed,
             ground: &self.state.ground,
             vertical: &self.state.vertical,
+            estimate: &memory.ground,
             support: self.state.support,
             profile: &self.profile,
             control: &self.parameters.control,
             limits: &self.limits,
-            step: self.step,
         };
-        layer.plan(&view);
+        layer.plan(&view, &mut memory.jerks, &mut memory.plans);
+        memory.planned_at = Some(memory.ground.samples);
         self.preview = Some(layer);
+        self.state.preview = Some(memory);
     }
 
     /// Generalised loads p_n = -(2/L) sum_k (G_k + f_k) psi_n of eq. (38) for the predicted
@@ -324,7 +336,7 @@ impl Simulation {
             let (mass_predictor, error_predictor) = self.work.predictors[k];
             if self.parameters.train.load_model == LoadModel::Maglev {
                 let newmark = |predictor| Kinematics { predictor, factors };
-                let plan = self.preview.as_ref().map(|layer| layer.plans()[k]);
+                let plan = self.state.preview.as_ref().map(|memory| memory.plans[k]);
                 let rules = rules.map(|r| RuleInputs { plan, ..r });
                 let r = correct_mass(
                     &self.unit,
@@ -386,8 +398,9 @@ impl Simulation {
         s.support = w.support_end;
         s.ground.forget_before(t1);
         s.vertical.forget_before(t1);
-        if let Some(layer) = &self.preview {
-            s.preview_fallbacks += layer.plans().iter().filter(|p| **p == Plan::Failed).count() as u64;
+        if let Some(memory) = &s.preview {
+            let leaving = |plan: &&Plan| matches!(plan, Plan::Follow { leaves_band: true, .. });
+            s.preview_fallbacks += memory.plans.iter().filter(leaving).count() as u64;
         }
         if self.parameters.control.constraints {
             let limit = self.parameters.control.max_acceleration * (1.0 + 1e-9);

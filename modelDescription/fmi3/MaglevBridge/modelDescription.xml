@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MaglevBridge" instantiationToken="{fa2190d1-114d-8d3c-90ff-8bacb7fdcf0c}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal and vertical ground motion (Yau&apos;s model, with vertical support motion; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="MaglevBridge" instantiationToken="{836d4fbf-fd89-8c1c-90f0-f406532776cc}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal and vertical ground motion (Yau&apos;s model, with vertical support motion; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MaglevBridge" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -110,250 +110,250 @@
     <Float64 name="control.previewHorizon" valueReference="28" description="Preview horizon of the predictive constraint layer (0: the reactive rule base)" causality="parameter" variability="fixed" unit="s" min="0.0" max="5.0" start="0.4"/>
     <Float64 name="control.maxJerk" valueReference="29" description="Largest rate of change of a mass&apos;s acceleration under the predictive layer (the plan&apos;s safety wins)" causality="parameter" variability="fixed" unit="m/s3" min="0.001" max="1000000.0" start="40.0"/>
     <Float64 name="control.rideFrequency" valueReference="30" description="Natural frequency of the predictive layer&apos;s ride target: rest at the height the band ahead admits with the least excursion (0: the LQR&apos;s comfort target)" causality="parameter" variability="fixed" unit="Hz" min="0.0" max="20.0" start="0.8"/>
-    <Boolean name="track.irregularity" valueReference="31" description="Guide-rail irregularity from the FRA class-6 PSD applied" causality="parameter" variability="fixed" start="false"/>
-    <Int32 name="track.seed" valueReference="32" description="Seed of the irregularity&apos;s random phases" causality="parameter" variability="fixed" min="0" max="2147483647" start="1"/>
-    <Float64 name="track.roughness" valueReference="33" description="PSD coefficient A_v" causality="parameter" variability="fixed" unit="m2.rad/m" min="1e-15" max="0.01" start="1.5e-7"/>
-    <Float64 name="track.lowCorner" valueReference="34" description="PSD corner omega_r" causality="parameter" variability="fixed" unit="rad/m" min="1e-9" max="100.0" start="2.06e-6"/>
-    <Float64 name="track.highCorner" valueReference="35" description="PSD corner omega_c" causality="parameter" variability="fixed" unit="rad/m" min="1e-9" max="100.0" start="0.825"/>
-    <Float64 name="track.minWavelength" valueReference="36" description="Shortest generated wavelength" causality="parameter" variability="fixed" unit="m" min="0.2" max="2000.0" start="1.0"/>
-    <Float64 name="track.maxWavelength" valueReference="37" description="Longest generated wavelength (more than minWavelength)" causality="parameter" variability="fixed" unit="m" min="0.2" max="2000.0" start="100.0"/>
-    <Float64 name="ground.waveSpeed" valueReference="38" description="Apparent seismic wave speed c along the span" causality="parameter" variability="fixed" unit="m/s" min="1.0" max="100000.0" start="1000.0"/>
-    <Boolean name="ground.rightFromLag" valueReference="39" description="Right tower = left tower delayed by span / waveSpeed (else its own input)" causality="parameter" variability="fixed" start="true"/>
-    <Boolean name="ground.extrapolateHeldInputs" valueReference="40" description="An input set without its derivative continues over the step at the rate of its last two values (first-order hold); else it is held" causality="parameter" variability="fixed" start="false"/>
-    <Float64 name="solver.timeStep" valueReference="41" description="Internal time step; 0: automatic (solver.internalStep gives the step used), else at least 1e-6 s" causality="parameter" variability="fixed" unit="s" min="0.0" max="1.0" start="0.0"/>
-    <Float64 name="solver.tolerance" valueReference="42" description="Tolerance on the RMS unbalanced force of eq. 40" causality="parameter" variability="fixed" unit="N" min="1e-12" max="1000000.0" start="0.001"/>
-    <Int32 name="solver.maxIterations" valueReference="43" description="Iteration cap per internal step" causality="parameter" variability="fixed" min="1" max="10000" start="50"/>
-    <Float64 name="solver.newmarkGamma" valueReference="44" description="Newmark gamma (0.5: average acceleration)" causality="parameter" variability="fixed" unit="1" min="0.5" max="1.0" start="0.5"/>
-    <Float64 name="solver.newmarkBeta" valueReference="45" description="Newmark beta (0.25: average acceleration; at least gamma / 2)" causality="parameter" variability="fixed" unit="1" min="0.25" max="1.0" start="0.25"/>
-    <Float64 name="bridge.frequency[1]" valueReference="46" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
-    <Float64 name="bridge.frequency[2]" valueReference="47" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
-    <Float64 name="bridge.frequency[3]" valueReference="48" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
-    <Float64 name="bridge.frequency[4]" valueReference="49" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
-    <Float64 name="bridge.frequency[5]" valueReference="50" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
-    <Float64 name="bridge.frequency[6]" valueReference="51" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
-    <Float64 name="bridge.cableTension" valueReference="52" description="Dead-load horizontal cable tension T (eq. 2), 0 without cable" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N"/>
-    <Float64 name="train.resonantSpeed[1]" valueReference="53" description="Resonant speed f1 (d1 + d2)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m/s"/>
-    <Float64 name="train.resonantSpeed[2]" valueReference="54" description="Resonant speed f2 (d1 + d2)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m/s"/>
-    <Float64 name="train.crossingStart" valueReference="55" description="Start of the crossing window of the maxima: the first mass enters the span" causality="calculatedParameter" variability="fixed" initial="calculated" unit="s"/>
-    <Float64 name="train.crossingEnd" valueReference="56" description="End of the crossing window of the maxima: the last mass leaves the span" causality="calculatedParameter" variability="fixed" initial="calculated" unit="s"/>
-    <Float64 name="ground.displacementLeft" valueReference="57" description="Horizontal displacement of the left tower (positive toward the right tower)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="ground.displacementRight" valueReference="58" description="Horizontal displacement of the right tower (positive toward the right tower)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="vehicle[1].gap" valueReference="59" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[1].acceleration" valueReference="60" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[1].displacement" valueReference="61" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[1].velocity" valueReference="62" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vehicle[1].position" valueReference="63" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[1].levitationForce" valueReference="64" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[1].actuatorForce" valueReference="65" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[1].constraintForce" valueReference="66" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[1].controlEffort" valueReference="67" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="vehicle[1].current" valueReference="68" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
-    <Float64 name="vehicle[1].voltage" valueReference="69" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
-    <Int32 name="vehicle[1].rule" valueReference="70" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="vehicle[2].gap" valueReference="71" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[2].acceleration" valueReference="72" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[2].displacement" valueReference="73" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[2].velocity" valueReference="74" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vehicle[2].position" valueReference="75" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[2].levitationForce" valueReference="76" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[2].actuatorForce" valueReference="77" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[2].constraintForce" valueReference="78" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[2].controlEffort" valueReference="79" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="vehicle[2].current" valueReference="80" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
-    <Float64 name="vehicle[2].voltage" valueReference="81" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
-    <Int32 name="vehicle[2].rule" valueReference="82" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="vehicle[3].gap" valueReference="83" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[3].acceleration" valueReference="84" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[3].displacement" valueReference="85" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[3].velocity" valueReference="86" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vehicle[3].position" valueReference="87" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[3].levitationForce" valueReference="88" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[3].actuatorForce" valueReference="89" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[3].constraintForce" valueReference="90" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[3].controlEffort" valueReference="91" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="vehicle[3].current" valueReference="92" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
-    <Float64 name="vehicle[3].voltage" valueReference="93" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
-    <Int32 name="vehicle[3].rule" valueReference="94" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="vehicle[4].gap" valueReference="95" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[4].acceleration" valueReference="96" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[4].displacement" valueReference="97" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[4].velocity" valueReference="98" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vehicle[4].position" valueReference="99" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[4].levitationForce" valueReference="100" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[4].actuatorForce" valueReference="101" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[4].constraintForce" valueReference="102" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[4].controlEffort" valueReference="103" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="vehicle[4].current" valueReference="104" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
-    <Float64 name="vehicle[4].voltage" valueReference="105" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
-    <Int32 name="vehicle[4].rule" valueReference="106" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="vehicle[5].gap" valueReference="107" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[5].acceleration" valueReference="108" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[5].displacement" valueReference="109" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[5].velocity" valueReference="110" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vehicle[5].position" valueReference="111" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[5].levitationForce" valueReference="112" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[5].actuatorForce" valueReference="113" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[5].constraintForce" valueReference="114" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[5].controlEffort" valueReference="115" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="vehicle[5].current" valueReference="116" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
-    <Float64 name="vehicle[5].voltage" valueReference="117" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
-    <Int32 name="vehicle[5].rule" valueReference="118" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="vehicle[6].gap" valueReference="119" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[6].acceleration" valueReference="120" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[6].displacement" valueReference="121" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[6].velocity" valueReference="122" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vehicle[6].position" valueReference="123" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[6].levitationForce" valueReference="124" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[6].actuatorForce" valueReference="125" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[6].constraintForce" valueReference="126" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[6].controlEffort" valueReference="127" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="vehicle[6].current" valueReference="128" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
-    <Float64 name="vehicle[6].voltage" valueReference="129" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
-    <Int32 name="vehicle[6].rule" valueReference="130" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="vehicle[7].gap" valueReference="131" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[7].acceleration" valueReference="132" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[7].displacement" valueReference="133" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[7].velocity" valueReference="134" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vehicle[7].position" valueReference="135" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[7].levitationForce" valueReference="136" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[7].actuatorForce" valueReference="137" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[7].constraintForce" valueReference="138" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[7].controlEffort" valueReference="139" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="vehicle[7].current" valueReference="140" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
-    <Float64 name="vehicle[7].voltage" valueReference="141" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
-    <Int32 name="vehicle[7].rule" valueReference="142" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="vehicle[8].gap" valueReference="143" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[8].acceleration" valueReference="144" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[8].displacement" valueReference="145" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[8].velocity" valueReference="146" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vehicle[8].position" valueReference="147" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vehicle[8].levitationForce" valueReference="148" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[8].actuatorForce" valueReference="149" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[8].constraintForce" valueReference="150" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="vehicle[8].controlEffort" valueReference="151" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="vehicle[8].current" valueReference="152" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
-    <Float64 name="vehicle[8].voltage" valueReference="153" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
-    <Int32 name="vehicle[8].rule" valueReference="154" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="bridge.midspanDeflection" valueReference="155" description="Deflection u(L/2), upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.midspanAcceleration" valueReference="156" description="Acceleration at mid-span" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.deflection[1]" valueReference="157" description="Deflection at x/L = 1/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[2]" valueReference="158" description="Deflection at x/L = 2/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[3]" valueReference="159" description="Deflection at x/L = 3/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[4]" valueReference="160" description="Deflection at x/L = 4/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[5]" valueReference="161" description="Deflection at x/L = 5/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[6]" valueReference="162" description="Deflection at x/L = 6/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[7]" valueReference="163" description="Deflection at x/L = 7/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[8]" valueReference="164" description="Deflection at x/L = 8/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[9]" valueReference="165" description="Deflection at x/L = 9/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[10]" valueReference="166" description="Deflection at x/L = 10/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[11]" valueReference="167" description="Deflection at x/L = 11/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[12]" valueReference="168" description="Deflection at x/L = 12/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[13]" valueReference="169" description="Deflection at x/L = 13/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[14]" valueReference="170" description="Deflection at x/L = 14/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[15]" valueReference="171" description="Deflection at x/L = 15/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[16]" valueReference="172" description="Deflection at x/L = 16/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[17]" valueReference="173" description="Deflection at x/L = 17/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[18]" valueReference="174" description="Deflection at x/L = 18/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.deflection[19]" valueReference="175" description="Deflection at x/L = 19/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="bridge.acceleration[1]" valueReference="176" description="Acceleration at x/L = 1/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[2]" valueReference="177" description="Acceleration at x/L = 2/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[3]" valueReference="178" description="Acceleration at x/L = 3/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[4]" valueReference="179" description="Acceleration at x/L = 4/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[5]" valueReference="180" description="Acceleration at x/L = 5/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[6]" valueReference="181" description="Acceleration at x/L = 6/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[7]" valueReference="182" description="Acceleration at x/L = 7/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[8]" valueReference="183" description="Acceleration at x/L = 8/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[9]" valueReference="184" description="Acceleration at x/L = 9/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[10]" valueReference="185" description="Acceleration at x/L = 10/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[11]" valueReference="186" description="Acceleration at x/L = 11/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[12]" valueReference="187" description="Acceleration at x/L = 12/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[13]" valueReference="188" description="Acceleration at x/L = 13/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[14]" valueReference="189" description="Acceleration at x/L = 14/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[15]" valueReference="190" description="Acceleration at x/L = 15/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[16]" valueReference="191" description="Acceleration at x/L = 16/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[17]" valueReference="192" description="Acceleration at x/L = 17/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[18]" valueReference="193" description="Acceleration at x/L = 18/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.acceleration[19]" valueReference="194" description="Acceleration at x/L = 19/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[1]" valueReference="195" description="Largest |acceleration| at x/L = 1/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[2]" valueReference="196" description="Largest |acceleration| at x/L = 2/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[3]" valueReference="197" description="Largest |acceleration| at x/L = 3/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[4]" valueReference="198" description="Largest |acceleration| at x/L = 4/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[5]" valueReference="199" description="Largest |acceleration| at x/L = 5/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[6]" valueReference="200" description="Largest |acceleration| at x/L = 6/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[7]" valueReference="201" description="Largest |acceleration| at x/L = 7/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[8]" valueReference="202" description="Largest |acceleration| at x/L = 8/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[9]" valueReference="203" description="Largest |acceleration| at x/L = 9/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[10]" valueReference="204" description="Largest |acceleration| at x/L = 10/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[11]" valueReference="205" description="Largest |acceleration| at x/L = 11/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[12]" valueReference="206" description="Largest |acceleration| at x/L = 12/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[13]" valueReference="207" description="Largest |acceleration| at x/L = 13/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[14]" valueReference="208" description="Largest |acceleration| at x/L = 14/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[15]" valueReference="209" description="Largest |acceleration| at x/L = 15/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[16]" valueReference="210" description="Largest |acceleration| at x/L = 16/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[17]" valueReference="211" description="Largest |acceleration| at x/L = 17/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[18]" valueReference="212" description="Largest |acceleration| at x/L = 18/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxAcceleration[19]" valueReference="213" description="Largest |acceleration| at x/L = 19/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.cableTensionIncrement" valueReference="214" description="Cable tension increment Delta T (eq. 5)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="train.maxAcceleration" valueReference="215" description="Largest |acceleration| of any mass over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="train.minGap" valueReference="216" description="Smallest gap of any mass over the crossing" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="train.maxGap" valueReference="217" description="Largest gap of any mass over the crossing" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="train.maxControlEffort" valueReference="218" description="Largest |G - p0 + f| / p0 over the crossing (= a_v,max / g: the mass row makes G - p0 + f = M y&apos;&apos;)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="train.maxConstraintForce" valueReference="219" description="Largest |F_c| of any mass over the crossing: what the rule base spends to hold the limits" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="train.comfortExceedanceTime" valueReference="220" description="Time with |acceleration| &gt; a_max over the crossing, summed over the masses (rule base on or off)" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Int32 name="train.previewFallbacks" valueReference="221" description="Mass-steps in which the predictive layer found no plan and the reactive rule base acted" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="train.maxActuatorEffort" valueReference="222" description="Largest |f| / p0 over the crossing (Fig. 16 Delta F)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="train.maxLevitationEffort" valueReference="223" description="Largest |G - p0| / p0 over the crossing (Fig. 16 Delta G)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Int32 name="train.accelerationExceedances" valueReference="224" description="Mass-steps beyond a_max under the rule base (rule 4: the gap wins)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="bridge.maxMidspanAcceleration" valueReference="225" description="Largest |acceleration| at mid-span over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Int32 name="solver.iterations" valueReference="226" description="Iterations of the last internal step" causality="output" variability="discrete" initial="calculated"/>
-    <Int32 name="solver.maxStepIterations" valueReference="227" description="Most iterations of any internal step of the last communication step" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="solver.residual" valueReference="228" description="RMS unbalanced force of the last internal step (eq. 40)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Boolean name="solver.exactBeam" valueReference="229" description="Integrate the beam&apos;s modes exactly over each step (false: Newmark&apos;s rule, as the masses)" causality="parameter" variability="fixed" start="true"/>
-    <Float64 name="solver.internalStep" valueReference="230" description="Internal step in use: solver.timeStep, or the automatic step when that is 0" causality="calculatedParameter" variability="fixed" initial="calculated" unit="s"/>
-    <Float64 name="bridge.deckBand" valueReference="231" description="Top of the EN 1990 A2.4.4.2.1 band of the deck acceleration, max(30 Hz, 1.5 f1, f3)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
-    <Float64 name="bridge.maxDeckAcceleration" valueReference="232" description="Largest |deck acceleration| in the EN 1990 A2.4.4.2.1 band over the stations and the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[1]" valueReference="233" description="Largest |acceleration| in the EN 1990 band at x/L = 1/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[2]" valueReference="234" description="Largest |acceleration| in the EN 1990 band at x/L = 2/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[3]" valueReference="235" description="Largest |acceleration| in the EN 1990 band at x/L = 3/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[4]" valueReference="236" description="Largest |acceleration| in the EN 1990 band at x/L = 4/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[5]" valueReference="237" description="Largest |acceleration| in the EN 1990 band at x/L = 5/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[6]" valueReference="238" description="Largest |acceleration| in the EN 1990 band at x/L = 6/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[7]" valueReference="239" description="Largest |acceleration| in the EN 1990 band at x/L = 7/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[8]" valueReference="240" description="Largest |acceleration| in the EN 1990 band at x/L = 8/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[9]" valueReference="241" description="Largest |acceleration| in the EN 1990 band at x/L = 9/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[10]" valueReference="242" description="Largest |acceleration| in the EN 1990 band at x/L = 10/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[11]" valueReference="243" description="Largest |acceleration| in the EN 1990 band at x/L = 11/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[12]" valueReference="244" description="Largest |acceleration| in the EN 1990 band at x/L = 12/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[13]" valueReference="245" description="Largest |acceleration| in the EN 1990 band at x/L = 13/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[14]" valueReference="246" description="Largest |acceleration| in the EN 1990 band at x/L = 14/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[15]" valueReference="247" description="Largest |acceleration| in the EN 1990 band at x/L = 15/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[16]" valueReference="248" description="Largest |acceleration| in the EN 1990 band at x/L = 16/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[17]" valueReference="249" description="Largest |acceleration| in the EN 1990 band at x/L = 17/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[18]" valueReference="250" description="Largest |acceleration| in the EN 1990 band at x/L = 18/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="bridge.maxDeckAcceleration[19]" valueReference="251" description="Largest |acceleration| in the EN 1990 band at x/L = 19/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[1].comfortRms" valueReference="252" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[1].maxComfortRms" valueReference="253" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[2].comfortRms" valueReference="254" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[2].maxComfortRms" valueReference="255" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[3].comfortRms" valueReference="256" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[3].maxComfortRms" valueReference="257" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[4].comfortRms" valueReference="258" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[4].maxComfortRms" valueReference="259" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[5].comfortRms" valueReference="260" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[5].maxComfortRms" valueReference="261" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[6].comfortRms" valueReference="262" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[6].maxComfortRms" valueReference="263" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[7].comfortRms" valueReference="264" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[7].maxComfortRms" valueReference="265" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[8].comfortRms" valueReference="266" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vehicle[8].maxComfortRms" valueReference="267" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="train.maxComfortRms" valueReference="268" description="Largest ISO 2631-1 W_k running r.m.s. of any mass over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="ground.verticalDisplacementLeft" valueReference="269" description="Vertical displacement of the left tower (upward); the deck&apos;s end and the cable&apos;s follow it" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="ground.verticalDisplacementRight" valueReference="270" description="Vertical displacement of the right tower (upward); the deck&apos;s end and the cable&apos;s follow it" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="time" valueReference="271" description="Simulation time (the FMU&apos;s clock)" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="control.inputNoise" valueReference="31" description="Standard deviation of the noise on each tower-input sample that the predictive layer&apos;s estimator of the towers&apos; motion assumes" causality="parameter" variability="fixed" unit="m" min="1e-9" max="1.0" start="0.0001"/>
+    <Boolean name="track.irregularity" valueReference="32" description="Guide-rail irregularity from the FRA class-6 PSD applied" causality="parameter" variability="fixed" start="false"/>
+    <Int32 name="track.seed" valueReference="33" description="Seed of the irregularity&apos;s random phases" causality="parameter" variability="fixed" min="0" max="2147483647" start="1"/>
+    <Float64 name="track.roughness" valueReference="34" description="PSD coefficient A_v" causality="parameter" variability="fixed" unit="m2.rad/m" min="1e-15" max="0.01" start="1.5e-7"/>
+    <Float64 name="track.lowCorner" valueReference="35" description="PSD corner omega_r" causality="parameter" variability="fixed" unit="rad/m" min="1e-9" max="100.0" start="2.06e-6"/>
+    <Float64 name="track.highCorner" valueReference="36" description="PSD corner omega_c" causality="parameter" variability="fixed" unit="rad/m" min="1e-9" max="100.0" start="0.825"/>
+    <Float64 name="track.minWavelength" valueReference="37" description="Shortest generated wavelength" causality="parameter" variability="fixed" unit="m" min="0.2" max="2000.0" start="1.0"/>
+    <Float64 name="track.maxWavelength" valueReference="38" description="Longest generated wavelength (more than minWavelength)" causality="parameter" variability="fixed" unit="m" min="0.2" max="2000.0" start="100.0"/>
+    <Float64 name="ground.waveSpeed" valueReference="39" description="Apparent seismic wave speed c along the span" causality="parameter" variability="fixed" unit="m/s" min="1.0" max="100000.0" start="1000.0"/>
+    <Boolean name="ground.rightFromLag" valueReference="40" description="Right tower = left tower delayed by span / waveSpeed (else its own input)" causality="parameter" variability="fixed" start="true"/>
+    <Boolean name="ground.extrapolateHeldInputs" valueReference="41" description="An input set without its derivative continues over the step at the rate of its last two values (first-order hold); else it is held" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="solver.timeStep" valueReference="42" description="Internal time step; 0: automatic (solver.internalStep gives the step used), else at least 1e-6 s" causality="parameter" variability="fixed" unit="s" min="0.0" max="1.0" start="0.0"/>
+    <Float64 name="solver.tolerance" valueReference="43" description="Tolerance on the RMS unbalanced force of eq. 40" causality="parameter" variability="fixed" unit="N" min="1e-12" max="1000000.0" start="0.001"/>
+    <Int32 name="solver.maxIterations" valueReference="44" description="Iteration cap per internal step" causality="parameter" variability="fixed" min="1" max="10000" start="50"/>
+    <Float64 name="solver.newmarkGamma" valueReference="45" description="Newmark gamma (0.5: average acceleration)" causality="parameter" variability="fixed" unit="1" min="0.5" max="1.0" start="0.5"/>
+    <Float64 name="solver.newmarkBeta" valueReference="46" description="Newmark beta (0.25: average acceleration; at least gamma / 2)" causality="parameter" variability="fixed" unit="1" min="0.25" max="1.0" start="0.25"/>
+    <Float64 name="bridge.frequency[1]" valueReference="47" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="bridge.frequency[2]" valueReference="48" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="bridge.frequency[3]" valueReference="49" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="bridge.frequency[4]" valueReference="50" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="bridge.frequency[5]" valueReference="51" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="bridge.frequency[6]" valueReference="52" description="Natural frequency of the coupled beam-cable system, ascending (0 beyond bridge.modes)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="bridge.cableTension" valueReference="53" description="Dead-load horizontal cable tension T (eq. 2), 0 without cable" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N"/>
+    <Float64 name="train.resonantSpeed[1]" valueReference="54" description="Resonant speed f1 (d1 + d2)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m/s"/>
+    <Float64 name="train.resonantSpeed[2]" valueReference="55" description="Resonant speed f2 (d1 + d2)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m/s"/>
+    <Float64 name="train.crossingStart" valueReference="56" description="Start of the crossing window of the maxima: the first mass enters the span" causality="calculatedParameter" variability="fixed" initial="calculated" unit="s"/>
+    <Float64 name="train.crossingEnd" valueReference="57" description="End of the crossing window of the maxima: the last mass leaves the span" causality="calculatedParameter" variability="fixed" initial="calculated" unit="s"/>
+    <Float64 name="ground.displacementLeft" valueReference="58" description="Horizontal displacement of the left tower (positive toward the right tower)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="ground.displacementRight" valueReference="59" description="Horizontal displacement of the right tower (positive toward the right tower)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="vehicle[1].gap" valueReference="60" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[1].acceleration" valueReference="61" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[1].displacement" valueReference="62" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[1].velocity" valueReference="63" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vehicle[1].position" valueReference="64" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[1].levitationForce" valueReference="65" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[1].actuatorForce" valueReference="66" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[1].constraintForce" valueReference="67" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[1].controlEffort" valueReference="68" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="vehicle[1].current" valueReference="69" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="vehicle[1].voltage" valueReference="70" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Int32 name="vehicle[1].rule" valueReference="71" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="vehicle[2].gap" valueReference="72" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[2].acceleration" valueReference="73" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[2].displacement" valueReference="74" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[2].velocity" valueReference="75" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vehicle[2].position" valueReference="76" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[2].levitationForce" valueReference="77" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[2].actuatorForce" valueReference="78" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[2].constraintForce" valueReference="79" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[2].controlEffort" valueReference="80" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="vehicle[2].current" valueReference="81" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="vehicle[2].voltage" valueReference="82" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Int32 name="vehicle[2].rule" valueReference="83" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="vehicle[3].gap" valueReference="84" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[3].acceleration" valueReference="85" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[3].displacement" valueReference="86" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[3].velocity" valueReference="87" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vehicle[3].position" valueReference="88" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[3].levitationForce" valueReference="89" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[3].actuatorForce" valueReference="90" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[3].constraintForce" valueReference="91" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[3].controlEffort" valueReference="92" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="vehicle[3].current" valueReference="93" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="vehicle[3].voltage" valueReference="94" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Int32 name="vehicle[3].rule" valueReference="95" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="vehicle[4].gap" valueReference="96" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[4].acceleration" valueReference="97" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[4].displacement" valueReference="98" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[4].velocity" valueReference="99" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vehicle[4].position" valueReference="100" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[4].levitationForce" valueReference="101" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[4].actuatorForce" valueReference="102" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[4].constraintForce" valueReference="103" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[4].controlEffort" valueReference="104" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="vehicle[4].current" valueReference="105" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="vehicle[4].voltage" valueReference="106" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Int32 name="vehicle[4].rule" valueReference="107" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="vehicle[5].gap" valueReference="108" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[5].acceleration" valueReference="109" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[5].displacement" valueReference="110" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[5].velocity" valueReference="111" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vehicle[5].position" valueReference="112" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[5].levitationForce" valueReference="113" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[5].actuatorForce" valueReference="114" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[5].constraintForce" valueReference="115" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[5].controlEffort" valueReference="116" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="vehicle[5].current" valueReference="117" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="vehicle[5].voltage" valueReference="118" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Int32 name="vehicle[5].rule" valueReference="119" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="vehicle[6].gap" valueReference="120" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[6].acceleration" valueReference="121" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[6].displacement" valueReference="122" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[6].velocity" valueReference="123" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vehicle[6].position" valueReference="124" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[6].levitationForce" valueReference="125" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[6].actuatorForce" valueReference="126" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[6].constraintForce" valueReference="127" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[6].controlEffort" valueReference="128" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="vehicle[6].current" valueReference="129" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="vehicle[6].voltage" valueReference="130" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Int32 name="vehicle[6].rule" valueReference="131" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="vehicle[7].gap" valueReference="132" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[7].acceleration" valueReference="133" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[7].displacement" valueReference="134" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[7].velocity" valueReference="135" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vehicle[7].position" valueReference="136" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[7].levitationForce" valueReference="137" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[7].actuatorForce" valueReference="138" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[7].constraintForce" valueReference="139" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[7].controlEffort" valueReference="140" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="vehicle[7].current" valueReference="141" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="vehicle[7].voltage" valueReference="142" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Int32 name="vehicle[7].rule" valueReference="143" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="vehicle[8].gap" valueReference="144" description="Levitation gap h = h0 + y - u + r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[8].acceleration" valueReference="145" description="Vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[8].displacement" valueReference="146" description="Vertical displacement y (upward)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[8].velocity" valueReference="147" description="Vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vehicle[8].position" valueReference="148" description="Position x along the bridge (negative before entry)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vehicle[8].levitationForce" valueReference="149" description="Levitation force G = K0 (i/h)^2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[8].actuatorForce" valueReference="150" description="Actuator force f = LQR force + constraint force" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[8].constraintForce" valueReference="151" description="Constraint force F_c of the rule base (Lagrange multipliers, eqs 29-34)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="vehicle[8].controlEffort" valueReference="152" description="Control effort (G - p0 + f) / p0" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="vehicle[8].current" valueReference="153" description="Control current i" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="vehicle[8].voltage" valueReference="154" description="Control voltage V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Int32 name="vehicle[8].rule" valueReference="155" description="Active rule of eq. 27 (1 = free)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="bridge.midspanDeflection" valueReference="156" description="Deflection u(L/2), upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.midspanAcceleration" valueReference="157" description="Acceleration at mid-span" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.deflection[1]" valueReference="158" description="Deflection at x/L = 1/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[2]" valueReference="159" description="Deflection at x/L = 2/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[3]" valueReference="160" description="Deflection at x/L = 3/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[4]" valueReference="161" description="Deflection at x/L = 4/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[5]" valueReference="162" description="Deflection at x/L = 5/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[6]" valueReference="163" description="Deflection at x/L = 6/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[7]" valueReference="164" description="Deflection at x/L = 7/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[8]" valueReference="165" description="Deflection at x/L = 8/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[9]" valueReference="166" description="Deflection at x/L = 9/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[10]" valueReference="167" description="Deflection at x/L = 10/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[11]" valueReference="168" description="Deflection at x/L = 11/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[12]" valueReference="169" description="Deflection at x/L = 12/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[13]" valueReference="170" description="Deflection at x/L = 13/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[14]" valueReference="171" description="Deflection at x/L = 14/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[15]" valueReference="172" description="Deflection at x/L = 15/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[16]" valueReference="173" description="Deflection at x/L = 16/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[17]" valueReference="174" description="Deflection at x/L = 17/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[18]" valueReference="175" description="Deflection at x/L = 18/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.deflection[19]" valueReference="176" description="Deflection at x/L = 19/20, upward from the state at rest: with the towers&apos; vertical motion" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bridge.acceleration[1]" valueReference="177" description="Acceleration at x/L = 1/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[2]" valueReference="178" description="Acceleration at x/L = 2/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[3]" valueReference="179" description="Acceleration at x/L = 3/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[4]" valueReference="180" description="Acceleration at x/L = 4/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[5]" valueReference="181" description="Acceleration at x/L = 5/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[6]" valueReference="182" description="Acceleration at x/L = 6/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[7]" valueReference="183" description="Acceleration at x/L = 7/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[8]" valueReference="184" description="Acceleration at x/L = 8/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[9]" valueReference="185" description="Acceleration at x/L = 9/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[10]" valueReference="186" description="Acceleration at x/L = 10/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[11]" valueReference="187" description="Acceleration at x/L = 11/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[12]" valueReference="188" description="Acceleration at x/L = 12/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[13]" valueReference="189" description="Acceleration at x/L = 13/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[14]" valueReference="190" description="Acceleration at x/L = 14/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[15]" valueReference="191" description="Acceleration at x/L = 15/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[16]" valueReference="192" description="Acceleration at x/L = 16/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[17]" valueReference="193" description="Acceleration at x/L = 17/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[18]" valueReference="194" description="Acceleration at x/L = 18/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.acceleration[19]" valueReference="195" description="Acceleration at x/L = 19/20" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[1]" valueReference="196" description="Largest |acceleration| at x/L = 1/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[2]" valueReference="197" description="Largest |acceleration| at x/L = 2/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[3]" valueReference="198" description="Largest |acceleration| at x/L = 3/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[4]" valueReference="199" description="Largest |acceleration| at x/L = 4/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[5]" valueReference="200" description="Largest |acceleration| at x/L = 5/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[6]" valueReference="201" description="Largest |acceleration| at x/L = 6/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[7]" valueReference="202" description="Largest |acceleration| at x/L = 7/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[8]" valueReference="203" description="Largest |acceleration| at x/L = 8/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[9]" valueReference="204" description="Largest |acceleration| at x/L = 9/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[10]" valueReference="205" description="Largest |acceleration| at x/L = 10/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[11]" valueReference="206" description="Largest |acceleration| at x/L = 11/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[12]" valueReference="207" description="Largest |acceleration| at x/L = 12/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[13]" valueReference="208" description="Largest |acceleration| at x/L = 13/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[14]" valueReference="209" description="Largest |acceleration| at x/L = 14/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[15]" valueReference="210" description="Largest |acceleration| at x/L = 15/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[16]" valueReference="211" description="Largest |acceleration| at x/L = 16/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[17]" valueReference="212" description="Largest |acceleration| at x/L = 17/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[18]" valueReference="213" description="Largest |acceleration| at x/L = 18/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxAcceleration[19]" valueReference="214" description="Largest |acceleration| at x/L = 19/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.cableTensionIncrement" valueReference="215" description="Cable tension increment Delta T (eq. 5)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="train.maxAcceleration" valueReference="216" description="Largest |acceleration| of any mass over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="train.minGap" valueReference="217" description="Smallest gap of any mass over the crossing" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="train.maxGap" valueReference="218" description="Largest gap of any mass over the crossing" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="train.maxControlEffort" valueReference="219" description="Largest |G - p0 + f| / p0 over the crossing (= a_v,max / g: the mass row makes G - p0 + f = M y&apos;&apos;)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="train.maxConstraintForce" valueReference="220" description="Largest |F_c| of any mass over the crossing: what the rule base spends to hold the limits" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="train.comfortExceedanceTime" valueReference="221" description="Time with |acceleration| &gt; a_max over the crossing, summed over the masses (rule base on or off)" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Int32 name="train.previewFallbacks" valueReference="222" description="Mass-steps in which the predictive layer found no plan and the reactive rule base acted" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="train.maxActuatorEffort" valueReference="223" description="Largest |f| / p0 over the crossing (Fig. 16 Delta F)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="train.maxLevitationEffort" valueReference="224" description="Largest |G - p0| / p0 over the crossing (Fig. 16 Delta G)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Int32 name="train.accelerationExceedances" valueReference="225" description="Mass-steps beyond a_max under the rule base (rule 4: the gap wins)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="bridge.maxMidspanAcceleration" valueReference="226" description="Largest |acceleration| at mid-span over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Int32 name="solver.iterations" valueReference="227" description="Iterations of the last internal step" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="solver.maxStepIterations" valueReference="228" description="Most iterations of any internal step of the last communication step" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="solver.residual" valueReference="229" description="RMS unbalanced force of the last internal step (eq. 40)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Boolean name="solver.exactBeam" valueReference="230" description="Integrate the beam&apos;s modes exactly over each step (false: Newmark&apos;s rule, as the masses)" causality="parameter" variability="fixed" start="true"/>
+    <Float64 name="solver.internalStep" valueReference="231" description="Internal step in use: solver.timeStep, or the automatic step when that is 0" causality="calculatedParameter" variability="fixed" initial="calculated" unit="s"/>
+    <Float64 name="bridge.deckBand" valueReference="232" description="Top of the EN 1990 A2.4.4.2.1 band of the deck acceleration, max(30 Hz, 1.5 f1, f3)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="bridge.maxDeckAcceleration" valueReference="233" description="Largest |deck acceleration| in the EN 1990 A2.4.4.2.1 band over the stations and the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[1]" valueReference="234" description="Largest |acceleration| in the EN 1990 band at x/L = 1/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[2]" valueReference="235" description="Largest |acceleration| in the EN 1990 band at x/L = 2/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[3]" valueReference="236" description="Largest |acceleration| in the EN 1990 band at x/L = 3/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[4]" valueReference="237" description="Largest |acceleration| in the EN 1990 band at x/L = 4/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[5]" valueReference="238" description="Largest |acceleration| in the EN 1990 band at x/L = 5/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[6]" valueReference="239" description="Largest |acceleration| in the EN 1990 band at x/L = 6/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[7]" valueReference="240" description="Largest |acceleration| in the EN 1990 band at x/L = 7/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[8]" valueReference="241" description="Largest |acceleration| in the EN 1990 band at x/L = 8/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[9]" valueReference="242" description="Largest |acceleration| in the EN 1990 band at x/L = 9/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[10]" valueReference="243" description="Largest |acceleration| in the EN 1990 band at x/L = 10/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[11]" valueReference="244" description="Largest |acceleration| in the EN 1990 band at x/L = 11/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[12]" valueReference="245" description="Largest |acceleration| in the EN 1990 band at x/L = 12/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[13]" valueReference="246" description="Largest |acceleration| in the EN 1990 band at x/L = 13/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[14]" valueReference="247" description="Largest |acceleration| in the EN 1990 band at x/L = 14/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[15]" valueReference="248" description="Largest |acceleration| in the EN 1990 band at x/L = 15/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[16]" valueReference="249" description="Largest |acceleration| in the EN 1990 band at x/L = 16/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[17]" valueReference="250" description="Largest |acceleration| in the EN 1990 band at x/L = 17/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[18]" valueReference="251" description="Largest |acceleration| in the EN 1990 band at x/L = 18/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="bridge.maxDeckAcceleration[19]" valueReference="252" description="Largest |acceleration| in the EN 1990 band at x/L = 19/20 over the crossing" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[1].comfortRms" valueReference="253" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[1].maxComfortRms" valueReference="254" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[2].comfortRms" valueReference="255" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[2].maxComfortRms" valueReference="256" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[3].comfortRms" valueReference="257" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[3].maxComfortRms" valueReference="258" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[4].comfortRms" valueReference="259" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[4].maxComfortRms" valueReference="260" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[5].comfortRms" valueReference="261" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[5].maxComfortRms" valueReference="262" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[6].comfortRms" valueReference="263" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[6].maxComfortRms" valueReference="264" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[7].comfortRms" valueReference="265" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[7].maxComfortRms" valueReference="266" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[8].comfortRms" valueReference="267" description="ISO 2631-1 W_k-weighted vertical acceleration, running r.m.s. (tau = 1 s) at the last internal step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vehicle[8].maxComfortRms" valueReference="268" description="Largest ISO 2631-1 W_k running r.m.s. over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="train.maxComfortRms" valueReference="269" description="Largest ISO 2631-1 W_k running r.m.s. of any mass over the crossing (MTVV)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="ground.verticalDisplacementLeft" valueReference="270" description="Vertical displacement of the left tower (upward); the deck&apos;s end and the cable&apos;s follow it" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="ground.verticalDisplacementRight" valueReference="271" description="Vertical displacement of the right tower (upward); the deck&apos;s end and the cable&apos;s follow it" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="time" valueReference="272" description="Simulation time (the FMU&apos;s clock)" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="59" dependencies=""/>
     <Output valueReference="60" dependencies=""/>
     <Output valueReference="61" dependencies=""/>
     <Output valueReference="62" dependencies=""/>
@@ -523,7 +523,7 @@
     <Output valueReference="226" dependencies=""/>
     <Output valueReference="227" dependencies=""/>
     <Output valueReference="228" dependencies=""/>
-    <Output valueReference="232" dependencies=""/>
+    <Output valueReference="229" dependencies=""/>
     <Output valueReference="233" dependencies=""/>
     <Output valueReference="234" dependencies=""/>
     <Output valueReference="235" dependencies=""/>
@@ -560,7 +560,7 @@
     <Output valueReference="266" dependencies=""/>
     <Output valueReference="267" dependencies=""/>
     <Output valueReference="268" dependencies=""/>
-    <InitialUnknown valueReference="46"/>
+    <Output valueReference="269" dependencies=""/>
     <InitialUnknown valueReference="47"/>
     <InitialUnknown valueReference="48"/>
     <InitialUnknown valueReference="49"/>
@@ -571,7 +571,7 @@
     <InitialUnknown valueReference="54"/>
     <InitialUnknown valueReference="55"/>
     <InitialUnknown valueReference="56"/>
-    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="57"/>
     <InitialUnknown valueReference="60"/>
     <InitialUnknown valueReference="61"/>
     <InitialUnknown valueReference="62"/>
@@ -741,7 +741,7 @@
     <InitialUnknown valueReference="226"/>
     <InitialUnknown valueReference="227"/>
     <InitialUnknown valueReference="228"/>
-    <InitialUnknown valueReference="230"/>
+    <InitialUnknown valueReference="229"/>
     <InitialUnknown valueReference="231"/>
     <InitialUnknown valueReference="232"/>
     <InitialUnknown valueReference="233"/>
@@ -780,5 +780,6 @@
     <InitialUnknown valueReference="266"/>
     <InitialUnknown valueReference="267"/>
     <InitialUnknown valueReference="268"/>
+    <InitialUnknown valueReference="269"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,0 +1,435 @@
+//! What the predictive layer knows of the towers' motion (issue 26): each tower input is a
+//! measurement, once per communication point, of a ground that moves as a Kanai-Tajimi process,
+//! and a Kalman filter keeps the estimate of its displacement, velocity and filter state.
+//!
+//! The ground model: the bedrock's white noise w (intensity 2 pi S0) drives the soil filter
+//! u'' + 2 zeta_g omega_g u' + omega_g^2 u = -w, and the ground's acceleration is
+//! d'' = -(2 zeta_g omega_g u' + omega_g^2 u) (Kanai-Tajimi's absolute acceleration). The state
+//! x = (d, d', u, u') moves as x' = A x + b w, and the tower input at a communication point is
+//! d plus white measurement noise of the assumed `GroundModel::noise`. Only the values at the
+//! communication points are measurements, not the rates an importer may send with them: held
+//! and linear inputs (FMI's two kinds) then give the layer the same knowledge, and the internal
+//! step, which never sees a measurement, cannot change it. The forecast is the estimate's
+//! conditional mean, propagated without noise: the soil filter rings down at omega_g, and the
+//! displacement goes on at the velocity the estimate gives it. Between samples nothing is
+//! differentiated: noise on the samples is weighed against the ground model instead of being
+//! amplified by differences.
+
+use crate::matrix_exponential::{exponential, Norm};
+use crate::parameters::PreviewTuning;
+use serde::{Deserialize, Serialize};
+
+/// A state (d, d', u, u') of the ground model: m, m/s, m, m/s.
+type Vector = [f64; 4];
+/// A 4 x 4 matrix of the ground model (covariances, transitions).
+type Matrix = [[f64; 4]; 4];
+
+/// The prior variance of a tower's displacement before its first sample (m^2): a tower anywhere
+/// within a metre of where the model started it.
+const FIRST_VARIANCE: f64 = 1.0;
+/// Communication steps are matched to a discretisation to this resolution (s): fmpy's
+/// start + k h points differ from one another in their last bits, and a discretisation is
+/// reused only for the same rounded step, so that its result never depends on which step came
+/// first (a restored state computes the same bits).
+const STEP_RESOLUTION: f64 = 1e-9;
+
+/// The ground model and the measurement noise the estimator assumes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GroundModel {
+    /// omega_g (rad/s).
+    pub frequency: f64,
+    /// zeta_g (1), below 1.
+    pub damping: f64,
+    /// S0 of the bedrock's white noise ((m/s^2)^2 s/rad).
+    pub intensity: f64,
+    /// Standard deviation of the noise on a sample (m).
+    pub noise: f64,
+    /// How long the estimate remembers the ground's recent acceleration (s).
+    pub memory: f64,
+}
+
+/// The model over one communication step: the transition exp(A h) and the process noise
+/// covariance of the step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Discretisation {
+    /// The step h, rounded to `STEP_RESOLUTION` (s).
+    step: f64,
+    /// exp(A h).
+    transition: Matrix,
+    /// The covariance the noise adds over h.
+    process: Matrix,
+}
+
+impl GroundModel {
+    /// The ground model of the layer's `tuning`.
+    pub fn of(tuning: &PreviewTuning) -> Self {
+        GroundModel {
+            frequency: tuning.ground_frequency,
+            damping: tuning.ground_damping,
+            intensity: tuning.ground_intensity,
+            noise: tuning.input_noise,
+            memory: tuning.rest_fade,
+        }
+    }
+
+    /// The generator A of x' = A x + b w.
+    fn generator(&self) -> Matrix {
+        let (w2, c) = (self.frequency * self.frequency, 2.0 * self.damping * self.frequency);
+        [[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, -w2, -c], [0.0, 0.0, 0.0, 1.0], [0.0, 0.0, -w2, -c]]
+    }
+
+    /// The stationary variances of the soil filter's u and u' (m^2, m^2/s^2):
+    /// pi S0 / (2 zeta omega^3) and pi S0 / (2 zeta omega).
+    pub fn stationary_filter_variances(&self) -> (f64, f64) {
+        let spread = std::f64::consts::PI * self.intensity / (2.0 * self.damping * self.frequency);
+        (spread / (self.frequency * self.frequency), spread)
+    }
+
+    /// The model over a step of `step` seconds, by Van Loan's exponential of
+    /// [[-A, b b^T 2 pi S0], [0, A^T]] h = [[., Phi^-1 Q], [0, Phi^T]].
+    fn discretise(&self, step: f64) -> Discretisation {
+        let a = self.generator();
+        let mut m = [[0.0; 8]; 8];
+        for i in 0..4 {
+            for j in 0..4 {
+                m[i][j] = -a[i][j] * step;
+                m[4 + i][4 + j] = a[j][i] * step;
+            }
+        }
+        m[3][7] = 2.0 * std::f64::consts::PI * self.intensity * step;
+        let e = exponential(m, Norm::LargestRowSum, 20);
+        let mut transition = [[0.0; 4]; 4];
+        let mut inverse_times_process = [[0.0; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                transition[i][j] = e[4 + j][4 + i];
+                inverse_times_process[i][j] = e[i][4 + j];
+            }
+        }
+        let mut process = product(&transition, &inverse_times_process);
+        symmetrise(&mut process);
+        Discretisation { step, transition, process }
+    }
+}
+
+/// The discretisations of the communication steps met so far: a cache, each entry a pure
+/// function of its rounded step (a few distinct steps at most: fmpy's last, shorter step, a
+/// master's variable step).
+#[derive(Clone, Debug)]
+pub struct Discretisations {
+    /// The model they discretise.
+    model: GroundModel,
+    /// The cached ones, the oldest first.
+    cache: Vec<Discretisation>,
+}
+
+/// Discretisations kept at most.
+const CACHED_STEPS: usize = 4;
+
+impl Discretisations {
+    /// An empty cache for `model`.
+    pub fn new(model: GroundModel) -> Self {
+        Discretisations { model, cache: Vec::with_capacity(CACHED_STEPS) }
+    }
+
+    /// The model.
+    pub fn model(&self) -> &GroundModel {
+        &self.model
+    }
+
+    /// The model over a step of `step` seconds, from the cache if it holds its rounded step.
+    pub fn of(&mut self, step: f64) -> Discretisation {
+        let rounded = libm::round(step / STEP_RESOLUTION) * STEP_RESOLUTION;
+        if let Some(&cached) = self.cache.iter().find(|d| d.step == rounded) {
+            return cached;
+        }
+        if self.cache.len() == CACHED_STEPS {
+            self.cache.remove(0);
+        }
+        let d = self.model.discretise(rounded);
+        self.cache.push(d);
+        d
+    }
+}
+
+/// One tower input's estimate: the mean and covariance of the state at the last sample.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ChannelEstimate {
+    /// When the last sample was taken (s).
+    time: f64,
+    /// The state's conditional mean then.
+    mean: Vector,
+    /// Its covariance.
+    covariance: Matrix,
+    /// The mean square of the ground's estimated velocity over the recent `memory` (m^2/s^2):
+    /// how strongly the ground has been moving, a continuous function of the samples.
+    activity: f64,
+    /// The prediction at `time` before its sample: a sample given again at the same time (an
+    /// interval repeated) replaces the last one instead of counting twice.
+    prior: Prior,
+}
+
+/// The prediction of a channel at a sample's time, before the sample.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct Prior {
+    /// The state's mean.
+    mean: Vector,
+    /// Its covariance.
+    covariance: Matrix,
+    /// The activity before the sample.
+    activity: f64,
+    /// The weight the activity before keeps: e^(-h / memory) over the step h since then.
+    forgetting: f64,
+}
+
+impl ChannelEstimate {
+    /// A ground at rest at `time`, at zero but for the first sample's correction, its soil
+    /// filter in its stationary spread.
+    pub fn at_rest(model: &GroundModel, time: f64) -> Self {
+        let (u, rate) = model.stationary_filter_variances();
+        let mut covariance = [[0.0; 4]; 4];
+        (covariance[0][0], covariance[2][2], covariance[3][3]) = (FIRST_VARIANCE, u, rate);
+        let prior = Prior { mean: [0.0; 4], covariance, activity: 0.0, forgetting: 1.0 };
+        ChannelEstimate { time, mean: [0.0; 4], covariance, activity: 0.0, prior }
+    }
+
+    /// Whether every number of the estimate is finite.
+    pub fn is_finite(&self) -> bool {
+        let numbers = |v: &Vector, m: &Matrix| v.iter().chain(m.iter().flatten()).all(|x| x.is_finite());
+        self.time.is_finite()
+            && numbers(&self.mean, &self.covariance)
+            && numbers(&self.prior.mean, &self.prior.covariance)
+            && [self.activity, self.prior.activity, self.prior.forgetting].iter().all(|x| x.is_finite())
+    }
+
+    /// Takes the sample `value` at `time` (not before the last one): the prediction over the
+    /// time since the last sample, then the update, and the activity weighs in the estimated
+    /// acceleration.
+    pub fn measure(&mut self, steps: &mut Discretisations, time: f64, value: f64) {
+        if time > self.time {
+            let forgetting = libm::exp(-(time - self.time) / steps.model().memory);
+            let d = steps.of(time - self.time);
+            let mean = apply(&d.transition, &self.mean);
+            let mut covariance =
+                product(&product(&d.transition, &self.covariance), &transpose(&d.transition));
+            for (row, noise) in covariance.iter_mut().zip(&d.process) {
+                for (c, q) in row.iter_mut().zip(noise) {
+                    *c += q;
+                }
+            }
+            symmetrise(&mut covariance);
+            self.time = time;
+            self.prior = Prior { mean, covariance, activity: self.activity, forgetting };
+        }
+        let Prior { mean, covariance, activity, forgetting } = self.prior;
+        let model = steps.model();
+        // The update with the displacement's sample: gain k = P e1 / (P_11 + sigma^2).
+        let innovation_variance = covariance[0][0] + model.noise * model.noise;
+        let gain = covariance.map(|row| row[0] / innovation_variance);
+        let innovation = value - mean[0];
+        self.mean = std::array::from_fn(|i| mean[i] + gain[i] * innovation);
+        self.covariance =
+            std::array::from_fn(|i| std::array::from_fn(|j| covariance[i][j] - gain[i] * covariance[0][j]));
+        symmetrise(&mut self.covariance);
+        let velocity = self.mean[1];
+        self.activity = forgetting * activity + (1.0 - forgetting) * velocity * velocity;
+    }
+
+    /// The r.m.s. of the ground's estimated velocity over the recent memory (m/s).
+    pub fn recent_velocity(&self) -> f64 {
+        self.activity.sqrt()
+    }
+
+    /// The forecast displacement and velocity `ahead` seconds after t (m, m/s), t at or after
+    /// the last sample: the conditional mean, the soil filter ringing down in closed form.
+    pub fn forecast(&self, model: &GroundModel, t: f64, ahead: f64) -> (f64, f64) {
+        let [d, v, u, rate] = self.mean;
+        if u == 0.0 && rate == 0.0 {
+            let tau = t + ahead - self.time;
+            return (d + v * tau, v);
+        }
+        let tau = t + ahead - self.time;
+        let (w, zeta) = (model.frequency, model.damping);
+        let damped = w * (1.0 - zeta * zeta).sqrt();
+        let decay = libm::exp(-zeta * w * tau);
+        let (sin, cos) = (libm::sin(damped * tau), libm::cos(damped * tau));
+        let u_then = decay * (u * cos + (rate + zeta * w * u) / damped * sin);
+        let rate_then = decay * (rate * cos - (w * w * u + zeta * w * rate) / damped * sin);
+        // d'' = u'' along the mean: d' = v + u' - u'(0) and d = d(0) + (v - u'(0)) tau + u - u(0).
+        (d + (v - rate) * tau + u_then - u, v + rate_then - rate)
+    }
+
+    /// The state's conditional mean at the last sample.
+    pub fn mean(&self) -> Vector {
+        self.mean
+    }
+
+    /// The standard deviation of the displacement's estimate at the last sample (m).
+    pub fn displacement_spread(&self) -> f64 {
+        self.covariance[0][0].max(0.0).sqrt()
+    }
+}
+
+/// The estimates of the four tower inputs: horizontal and vertical, left and right (the right
+/// ones unused when the right tower follows the left one with a lag).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GroundEstimate {
+    /// Left and right tower, horizontal.
+    pub horizontal: [ChannelEstimate; 2],
+    /// Left and right tower, vertical.
+    pub vertical: [ChannelEstimate; 2],
+    /// The time of the first sample (s): the samples are taken at `start` + k `period`.
+    pub start: f64,
+    /// How many samples were taken.
+    pub samples: u64,
+}
+
+impl GroundEstimate {
+    /// The ground at rest at `time` in every input, its first sample due then.
+    pub fn at_rest(model: &GroundModel, time: f64) -> Self {
+        let channel = ChannelEstimate::at_rest(model, time);
+        GroundEstimate {
+            horizontal: [channel.clone(), channel.clone()],
+            vertical: [channel.clone(), channel],
+            start: time,
+            samples: 0,
+        }
+    }
+
+    /// The time of the next sample (s) for samples every `period` seconds.
+    pub fn next_sample(&self, period: f64) -> f64 {
+        self.start + self.samples as f64 * period
+    }
+
+    /// Whether every number of the estimates is finite.
+    pub fn is_finite(&self) -> bool {
+        self.horizontal.iter().chain(&self.vertical).all(ChannelEstimate::is_finite) && self.start.is_finite()
+    }
+}
+
+/// x y of 4 x 4 matrices.
+fn product(x: &Matrix, y: &Matrix) -> Matrix {
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..4).map(|k| x[i][k] * y[k][j]).sum()))
+}
+
+/// x^T.
+fn transpose(x: &Matrix) -> Matrix {
+    std::array::from_fn(|i| std::array::from_fn(|j| x[j][i]))
+}
+
+/// M v.
+fn apply(m: &Matrix, v: &Vector) -> Vector {
+    std::array::from_fn(|i| (0..4).map(|k| m[i][k] * v[k]).sum())
+}
+
+/// (M + M^T) / 2, in place: a covariance stays symmetric in rounding.
+fn symmetrise(m: &mut Matrix) {
+    let pairs = (0..4).flat_map(|i| (0..i).map(move |j| (i, j)));
+    for (i, j) in pairs {
+        let mean = 0.5 * (m[i][j] + m[j][i]);
+        (m[i][j], m[j][i]) = (mean, mean);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MODEL: GroundModel =
+        GroundModel { frequency: 3.0, damping: 0.6, intensity: 0.2, noise: 1e-4, memory: 0.1 };
+
+    fn filter(samples: impl Iterator<Item = (f64, f64)>) -> ChannelEstimate {
+        let (mut estimate, mut steps) = (ChannelEstimate::at_rest(&MODEL, 0.0), Discretisations::new(MODEL));
+        for (t, value) in samples {
+            estimate.measure(&mut steps, t, value);
+        }
+        estimate
+    }
+
+    /// The forecast is the transition of the mean: the closed form equals exp(A h) x.
+    #[test]
+    fn the_forecast_is_the_mean_moved_by_the_transition() {
+        let mut estimate = ChannelEstimate::at_rest(&MODEL, 0.0);
+        estimate.mean = [0.01, -0.02, 3e-4, 0.005];
+        for ahead in [0.005, 0.1, 0.4, 1.3] {
+            let moved = apply(&MODEL.discretise(ahead).transition, &estimate.mean);
+            let (d, v) = estimate.forecast(&MODEL, 0.0, ahead);
+            assert!(
+                (d - moved[0]).abs() < 1e-14 && (v - moved[1]).abs() < 1e-13,
+                "{ahead}: {d} {v} {moved:?}"
+            );
+        }
+    }
+
+    /// Without samples the soil filter's covariance grows to its stationary values.
+    #[test]
+    fn the_process_noise_spreads_the_filter_to_its_stationary_variances() {
+        let mut covariance = [[0.0; 4]; 4];
+        let d = MODEL.discretise(0.01);
+        for _ in 0..2000 {
+            covariance = product(&product(&d.transition, &covariance), &transpose(&d.transition));
+            for (row, noise) in covariance.iter_mut().zip(&d.process) {
+                row.iter_mut().zip(noise).for_each(|(c, q)| *c += q);
+            }
+        }
+        let (u, rate) = MODEL.stationary_filter_variances();
+        assert!((covariance[2][2] / u - 1.0).abs() < 1e-9, "{} {u}", covariance[2][2]);
+        assert!((covariance[3][3] / rate - 1.0).abs() < 1e-9, "{} {rate}", covariance[3][3]);
+    }
+
+    /// A steady ramp is learnt from its samples: the forecast 0.4 s ahead is within a
+    /// millimetre after three seconds of samples (0.12 mm measured), and the velocity within 1 %
+    /// (a ramp that starts at once is an acceleration impulse the ground model finds unlikely:
+    /// after one second the forecast is 17 mm short).
+    #[test]
+    fn a_ramp_is_forecast_from_its_samples() {
+        let h = 0.005;
+        let estimate = filter((0..=600).map(|k| (k as f64 * h, 0.3 * k as f64 * h)));
+        let (d, v) = estimate.forecast(&MODEL, 3.0, 0.4);
+        assert!((d - 0.3 * 3.4).abs() < 1e-3, "{d}");
+        assert!((v - 0.3).abs() < 3e-3, "{v}");
+    }
+
+    /// The estimate is linear in the samples: a change of 1e-12 m in every sample moves the
+    /// forecast by a bounded multiple of it (measured: 65 at 0.2 s ahead, the estimated velocity carried
+    /// over the lead; 206 at 0.4 s), not by a decision.
+    #[test]
+    fn the_forecast_is_lipschitz_in_the_samples() {
+        let h = 0.005;
+        let signal = |t: f64| 0.05 * (1.0 - libm::cos(2.0 * std::f64::consts::PI * t));
+        let clean = filter((0..=200).map(|k| (k as f64 * h, signal(k as f64 * h))));
+        let moved =
+            filter((0..=200).map(|k| (k as f64 * h, signal(k as f64 * h) + 1e-12 * (k as f64).sin())));
+        for ahead in [0.0, 0.2, 0.4] {
+            let (a, b) = (clean.forecast(&MODEL, 1.0, ahead).0, moved.forecast(&MODEL, 1.0, ahead).0);
+            assert!((a - b).abs() < 1e-9, "{ahead}: {a} {b}");
+        }
+    }
+
+    /// A sample given again at the same time replaces the last one.
+    #[test]
+    fn a_sample_given_again_replaces_the_last_one() {
+        let h = 0.005;
+        let mut once = filter((0..=10).map(|k| (k as f64 * h, 0.001 * k as f64)));
+        let again = {
+            let mut e = filter((0..=10).map(|k| (k as f64 * h, 0.001 * k as f64)));
+            let mut steps = Discretisations::new(MODEL);
+            e.measure(&mut steps, 10.0 * h, 0.5);
+            e.measure(&mut steps, 10.0 * h, 0.01);
+            e
+        };
+        once.measure(&mut Discretisations::new(MODEL), 10.0 * h, 0.01);
+        assert_eq!(once, again);
+    }
+
+    /// Steps that differ in their last bits share one discretisation.
+    #[test]
+    fn steps_differing_in_their_last_bits_are_discretised_alike() {
+        let (a, b) = (0.005, 3.0 * 0.005 - 2.0 * 0.005);
+        assert_ne!(a, b);
+        let mut steps = Discretisations::new(MODEL);
+        let first = steps.of(a);
+        assert_eq!(first, Discretisations::new(MODEL).of(b));
+        assert_eq!(steps.of(b), first);
+    }
+}
