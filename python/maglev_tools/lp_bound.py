@@ -1,21 +1,35 @@
 """The physical limit of section 6.5: the smallest peak acceleration of any trajectory that keeps
-the gap in the band (issue 13).
+the gap in the band (issue 13), with the preview's freedom to start before the entry (issue 26).
 
 For one mass take the guideway height under it, z_i = y_i - (h_i - h0) at the grid nodes t_i, from
 the run *without* the rule base (the guideway the mass meets; the rule base changes it only
 through the mass's small reaction on the beam). Any mass trajectory y_i with |y_i - z_i| <= dh,
-at rest until it enters the bridge (the first `rest` samples y_i = 0), needs a peak acceleration
+at rest until it may start to move (the first `rest` samples y_i = 0), needs a peak acceleration
 of at least the optimum A of the linear program
 
     minimise A  subject to  |y_(i+1) - 2 y_i + y_(i-1)| <= A dt^2,  |y_i - z_i| <= dh_i,
 
-in the unknowns (y_0 .. y_(n-1), A). No causal controller can beat it. Solved by scipy's HiGHS
-(scipy.optimize.linprog) with sparse constraints; a crossing of 578 steps per mass takes
-milliseconds. `python python/maglev_tools/lp_bound.py guideway.csv 0.02` reads the CSV that
+in the unknowns (y_0 .. y_(n-1), A). No controller whose mass rests on those samples can beat it.
+Solved by scipy's HiGHS (scipy.optimize.linprog) with sparse constraints; a crossing of 578 steps
+per mass takes milliseconds.
+
+When may the mass start to move? The guideway under it rides on the rigid approach (z = 0) until
+the mass enters the bridge. A controller that sees only the present (the reactive rule base) has
+nothing to act on before then: the mass rests until its entry (`lead` = 0). A controller with a
+preview of H seconds (the predictive layer, `control.previewHorizon`) sees the entry coming H
+seconds ahead and may move the mass before it (at 218 km/h, c = 1000 m/s, each mass leaves its
+rest by 0.1 mm 0.2-0.3 s before its entry, by 1 um some 0.38 s before): its bound takes
+`lead` = H, the mass resting only on the samples more than `lead` seconds before its entry (and
+always on the first 2: it starts at rest, with zero velocity). A longer lead frees more samples,
+so it never raises the bound; the guideway record must then begin at least `lead` + 2 dt before
+the first mass's entry, or the lead is cut short.
+
+`python python/maglev_tools/lp_bound.py guideway.csv 0.02 [--lead SECONDS]` reads the CSV that
 `cargo run --release -p maglev_models --example constraint_study -- rules=0 guideway=FILE` writes
 (one column z_k per mass) and prints the bound of each mass and the train's.
 """
 
+import argparse
 import sys
 
 import numpy as np
@@ -61,18 +75,27 @@ def peak_acceleration_bound(z, dt, band, rest=2):
 REST_TOLERANCE = 1e-9
 
 
-def at_rest_until_entry(z, tolerance=REST_TOLERANCE):
-    """Samples at rest: those before the guideway under the mass first moves by more than
-    `tolerance` (m; it rides on the rigid approach, z = 0 up to rounding, until it enters the
-    bridge), and at least 2 (zero velocity)."""
+def at_rest_until_entry(z, tolerance=REST_TOLERANCE, *, dt=None, lead=0.0):
+    """Samples at rest: those more than `lead` seconds (samples `dt` apart) before the guideway under
+    the mass first moves by more than `tolerance` (m), and at least 2 (zero velocity)."""
+    if lead < 0.0:
+        raise ValueError(f"the lead must not be negative, got {lead} s")
+    # The guideway rides on the rigid approach, z = 0 up to rounding, until the mass enters.
     moving = np.flatnonzero(np.abs(np.asarray(z)) > tolerance)
-    return max(2, int(moving[0]) if len(moving) else len(z))
+    entry = int(moving[0]) if len(moving) else len(z)
+    if lead > 0.0:
+        if dt is None:
+            raise ValueError("a lead needs the sample spacing dt")
+        # Samples at t_i < t_entry - lead rest; the allowance keeps a lead of a whole number of steps
+        # (0.4 s / 0.005 s) from losing a step to the rounding of the division.
+        entry -= int(np.floor(lead / dt + 1e-9))
+    return max(2, entry)
 
 
-def crossing_bound(z_columns, dt, band):
+def crossing_bound(z_columns, dt, band, lead=0.0):
     """The train's bound: the largest of the masses' bounds (m/s^2), with each mass's bound; each
-    mass at rest until it enters the bridge."""
-    each = [peak_acceleration_bound(z, dt, band, at_rest_until_entry(z))[0] for z in z_columns]
+    mass at rest until `lead` seconds before it enters the bridge (0: until it enters)."""
+    each = [peak_acceleration_bound(z, dt, band, at_rest_until_entry(z, dt=dt, lead=lead))[0] for z in z_columns]
     return max(each), each
 
 
@@ -84,14 +107,20 @@ def read_guideway_csv(path):
 
 
 def main(argv=None):
-    argv = sys.argv[1:] if argv is None else argv
-    path, band = argv[0], float(argv[1])
-    t, columns = read_guideway_csv(path)
+    """The command line: each mass's bound and the train's for a guideway CSV, band and lead."""
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("csv", help="guideway CSV of constraint_study (time, z_1..z_K)")
+    p.add_argument("band", type=float, help="half-width dh of the gap band (m)")
+    p.add_argument("--lead", type=float, default=0.0, metavar="SECONDS",
+                   help="how long before its entry the mass may move: 0 for the reactive rule base, "
+                        "the preview horizon for the predictive layer")
+    args = p.parse_args(sys.argv[1:] if argv is None else argv)
+    t, columns = read_guideway_csv(args.csv)
     dt = float(np.median(np.diff(t)))
-    train, each = crossing_bound(columns, dt, band)
+    train, each = crossing_bound(columns, dt, args.band, lead=args.lead)
     for k, a in enumerate(each, 1):
         print(f"mass {k}: {a:.4f} m/s^2")
-    print(f"LP bound (dh = {band} m, dt = {dt} s): {train:.4f} m/s^2")
+    print(f"LP bound (dh = {args.band} m, dt = {dt} s, lead = {args.lead} s): {train:.4f} m/s^2")
     return train
 
 
