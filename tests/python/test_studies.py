@@ -115,9 +115,14 @@ def test_the_constraint_rule_base_holds_the_band(studies):
 
 
 def test_section_6_5_sets_the_rule_base_against_the_lp_bound(studies):
+    from maglev_tools.paper_studies.section_6_5 import CONFIGS
+
     out, summaries = studies
     t = summaries["section_6_5"]
-    assert "Section 6.5 against the physical limit" in (out / "REPORT.md").read_text()
+    report = (out / "REPORT.md").read_text()
+    assert "Section 6.5 against the physical limit" in report
+    assert "Judged against the bound with its horizon's lead" in report
+    horizon = CONFIGS["predictive"]["control.previewHorizon"]
     for scenario, row in t["scenarios"].items():
         bound, free, reactive = row["lp_bound"], row["no rule base"], row["reactive"]
         assert not free["in_band"] and reactive["in_band"], scenario
@@ -125,11 +130,31 @@ def test_section_6_5_sets_the_rule_base_against_the_lp_bound(studies):
         assert 0.0 < bound <= reactive["av_max"], scenario
         assert reactive["ratio_to_bound"] == reactive["av_max"] / bound
         assert reactive["max_constraint_force_p0"] > 0.0 and free["max_constraint_force_p0"] == 0.0
-        # The issue's mark for the predictive layer: the band held, a_v,max within a_max or three
-        # times the bound.
-        predictive = row["predictive"]
+        # The layer's bound: the mass free from its horizon before the entry, so never above the
+        # bound at rest until the entry, and still below what the layer itself needs.
+        predictive, bound_lead = row["predictive"], row["lp_bound_lead"]
+        assert row["bound_lead_s"] == horizon
+        assert 0.0 < bound_lead <= bound * (1 + 1e-7), scenario
+        assert bound_lead <= predictive["av_max"], scenario
+        assert predictive["ratio_to_bound_lead"] == predictive["av_max"] / bound_lead
+        # Issue 13's mark for the predictive layer, kept as a guard against regressions: the band
+        # held, a_v,max within a_max or three times the bound at rest until the entry. (Against the
+        # bound with the lead the 218 km/h row missed it when the lead came in: REPORT.md judges that.)
         assert predictive["in_band"] and predictive["preview_fallbacks"] == 0, scenario
         assert predictive["av_max"] <= max(t["a_max_m_s2"], 3.0 * bound), scenario
+
+
+def test_section_6_5_takes_the_lead_from_the_predictive_layers_horizon():
+    from maglev_tools.paper_studies.section_6_5 import preview_horizon
+
+    class Defaults:
+        def start(self, name):
+            assert name == "control.previewHorizon"
+            return 0.7
+
+    assert preview_horizon({"control.previewHorizon": 0.25}, Defaults()) == 0.25
+    assert preview_horizon({"control.previewHorizon": 0.0}, Defaults()) == 0.0
+    assert preview_horizon({"train.speed": 60.0}, Defaults()) == 0.7
 
 
 def test_a_reused_instance_equals_fresh_ones_and_a_pool_equals_one_process(fmu):

@@ -507,33 +507,49 @@ def write_report(out):
                   "at it, or a second before it: the bridge then vibrates freely under still ground), or El Centro "
                   "1940 N-S entering at 4 s (a record the layer was not tuned on, its strongest 1-2 Hz shaking). "
                   "The LP bound is the smallest peak acceleration of any trajectory that keeps every mass's gap in "
-                  "the band, the mass at rest until it enters, over the guideway the run without the rule base "
-                  "shows (`python/maglev_tools/lp_bound.py`). Jerk: the largest |a(t + dt) - a(t)| / dt.\n")
+                  "the band over the guideway the run without the rule base shows (`python/maglev_tools/lp_bound.py`), "
+                  "with each mass at rest until it enters (lead 0: the reactive rule base sees only the present) or "
+                  "free to move from the predictive layer's horizon before its entry (the lead: the layer sees the "
+                  "entry coming and leaves its rest before it, so this bound is the one fair to it). "
+                  "Jerk: the largest |a(t + dt) - a(t)| / dt.\n")
         a_max = t["a_max_m_s2"]
+        leads = sorted({row["bound_lead_s"] for row in t["scenarios"].values()})
+        lead_text = "/".join(f"{h:g}" for h in leads) + " s"
 
         def held(q):
             return q["in_band"] and q["av_max"] <= a_max * (1 + 1e-9)
 
+        def missed_by_layer(bound_key):
+            """The scenarios where the layer misses the issue's mark: the band held within max(a_max, 3 x bound)."""
+            return [scenario for scenario, row in t["scenarios"].items()
+                    if not (row["predictive"]["in_band"]
+                            and row["predictive"]["av_max"] <= max(a_max, 3.0 * row[bound_key]) * (1 + 1e-9))]
+
         rows = []
-        # The issue's mark for the predictive layer: the band held within max(a_max, 3 x bound).
-        missed = [scenario for scenario, row in t["scenarios"].items()
-                  if not (row["predictive"]["in_band"]
-                          and row["predictive"]["av_max"] <= max(a_max, 3.0 * row["lp_bound"]) * (1 + 1e-9))]
         for scenario, row in t["scenarios"].items():
-            bound = row["lp_bound"]
             for label in ("no rule base", "reactive", "predictive"):
                 q = row[label]
+                # Each controller against the bound of its own lead: the layer's horizon, the others' 0.
+                own = q["ratio_to_bound_lead"] if label == "predictive" else q["ratio_to_bound"]
                 rows.append([scenario, label, f"{q['av_max']:.3f}", f"{q['min_gap']:.4f}..{q['max_gap']:.4f}",
                              "yes" if q["in_band"] else "no", f"{q['jerk']:.0f}", f"{q['max_constraint_force_p0']:.3f}",
-                             f"{q['comfort_exceedance_time_s']:.3f}", f"{bound:.3f}",
-                             f"{q['ratio_to_bound']:.1f}" + (" (within a_max)" if held(q) else "")
-                             if q["ratio_to_bound"] else "-"])
+                             f"{q['comfort_exceedance_time_s']:.3f}", f"{row['lp_bound']:.3f}",
+                             f"{row['lp_bound_lead']:.3f}",
+                             f"{own:.1f}" + (" (within a_max)" if held(q) else "") if own else "-"])
         md.append(table(["scenario", "controller", "a_v,max (m/s^2)", "gap range (m)", "gap in band",
-                         "peak jerk (m/s^3)", "max F_c / p0", "time beyond a_max (mass-s)", "LP bound (m/s^2)",
-                         "a_v,max / bound"], rows))
-        md.append("\nThe predictive layer " + ("holds the band with a_v,max within max(a_max, 3 x the LP bound) on "
-                  "every row." if not missed else "misses the band or max(a_max, 3 x the LP bound) on: "
-                  + "; ".join(missed) + ".") + "\n")
+                         "peak jerk (m/s^3)", "max F_c / p0", "time beyond a_max (mass-s)", "LP bound, lead 0 (m/s^2)",
+                         f"LP bound, lead {lead_text} (m/s^2)",
+                         f"a_v,max / bound of its lead (predictive: {lead_text}, others: 0)"], rows))
+        fractions = [row["lp_bound_lead"] / row["lp_bound"] for row in t["scenarios"].values() if row["lp_bound"] > 0]
+        shares = f"{min(fractions):.0%}..{max(fractions):.0%}" if fractions else "-"
+        # The issue's mark is about the layer: it is judged against the bound with its horizon's lead.
+        missed, missed_at_rest = missed_by_layer("lp_bound_lead"), missed_by_layer("lp_bound")
+        md.append(f"\nJudged against the bound with its horizon's lead ({lead_text}), the predictive layer "
+                  + ("holds the band with a_v,max within max(a_max, 3 x that bound) on every row"
+                     if not missed else "misses the band or max(a_max, 3 x that bound) on: " + "; ".join(missed))
+                  + "; against the bound with the mass at rest until it enters (lead 0, which the layer need not "
+                  "obey) it " + ("does on every row." if not missed_at_rest
+                                 else "misses on: " + "; ".join(missed_at_rest) + ".") + "\n")
         md.append("\nThe paper's F_max/p0 of Fig. 15, (G - p0 + f)/p0, is identically a_v,max / g (the mass row "
                   "reads M y'' = G - p0 + f), so its agreement with 'larger control efforts' says no more than "
                   "the a_v,max column; the constraint force F_c (`train.maxConstraintForce`, here over p0) is what "
@@ -553,10 +569,13 @@ def write_report(out):
                   "guideway, and where the guideway swings nearly the band's width that motion costs "
                   "acceleration the band does not ask for (`control.rideFrequency` = 0 takes the LQR's target: "
                   "BENCHMARKS.md section 8 gives both). It holds the band with a fraction of the reactive peak "
-                  "and jerk, and stays above the bound by the ratio in the last column. Most of that ratio is "
-                  "the horizon's: the bound knows the whole crossing, the layer 0.4 s of it, and a "
+                  "and jerk, and stays above the bound with its horizon's lead by the ratio in the last column. "
+                  "That lead is the one freedom of the horizon the bound grants: the layer may leave its rest before "
+                  f"the entry, which alone takes the bound to {shares} of the lead-0 one on these rows. The rest of "
+                  "the ratio is the horizon's too: the bound knows the whole crossing, the layer 0.4 s of it, and a "
                   "receding-horizon plan given the exact guideway 0.4 s ahead (`python/maglev_tools/receding_plan.py`: "
-                  "an LP every 5 ms, the least peak, then the least total acceleration) still needs some 85 % of "
+                  "an LP every 5 ms, the least peak, then the least total acceleration, the mass resting until it "
+                  "enters) still needs some 85 % of "
                   "the layer's peak on the 150 and 218 km/h rows (BENCHMARKS.md section 8). Where the ground's "
                   "motion is not what the extrapolation of the towers expects (El Centro's 1-2 Hz shaking: "
                   "centimetres off over the horizon) the plans alone let the gap leave the band by up to 0.7 mm; "
