@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{c9d26962-b120-8816-837f-e7172116fab1}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal and vertical ground motion (Yau&apos;s model, with vertical support motion; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MaglevBridge" guid="{19b987fd-1bc2-84aa-912c-de762a73ff79}" description="EDS maglev masses with hybrid LQR+PID control and a constraint rule base crossing a suspension bridge shaken by horizontal and vertical ground motion (Yau&apos;s model, with vertical support motion; see documentation/index.html)" author="maglev-bridge developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="maglev_bridge 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MaglevBridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -968,7 +968,7 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- Index 223 -->
-    <ScalarVariable name="train.previewFallbacks" valueReference="222" description="Mass-steps in which the predictive layer found no plan and the reactive rule base acted" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="train.previewFallbacks" valueReference="222" description="Mass-steps in which the predictive layer&apos;s plan left the band ahead (no ride within its bounds kept it; the backstop held the band)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- Index 224 -->

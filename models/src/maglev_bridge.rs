@@ -777,7 +777,7 @@ fn crossing_maxima(t: &mut TableBuilder) {
         "train.previewFallbacks",
         VarType::Integer,
         None,
-        "Mass-steps in which the predictive layer found no plan and the reactive rule base acted",
+        "Mass-steps in which the predictive layer's plan left the band ahead (no ride within its bounds kept it; the backstop held the band)",
         Access::Integer(|s| s.state().preview_fallbacks.min(i32::MAX as u64) as i32),
     );
     t.output(

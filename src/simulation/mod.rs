@@ -195,8 +195,8 @@ pub struct DynamicState {
     /// Memory of the recursive filters of the reported quantities (EN 1990 deck band,
     /// ISO 2631-1 W_k and running r.m.s.).
     pub filters: FilterState,
-    /// Internal steps in which the predictive layer found no plan for a mass (the reactive
-    /// rule base took that step), summed over the masses.
+    /// Internal steps in which a mass's plan left the band ahead (no ride within the layer's
+    /// bounds kept it, and the backstop held the band alone), summed over the masses.
     pub preview_fallbacks: u64,
     /// The predictive layer's estimate of the towers' motion and its last plans (None without
     /// the layer).

@@ -139,9 +139,34 @@ def test_section_6_5_sets_the_rule_base_against_the_lp_bound(studies):
         assert predictive["ratio_to_bound_lead"] == predictive["av_max"] / bound_lead
         # Issue 13's mark for the predictive layer, kept as a guard against regressions: the band
         # held, a_v,max within a_max or three times the bound at rest until the entry. (Against the
-        # bound with the lead the 218 km/h row missed it when the lead came in: REPORT.md judges that.)
-        assert predictive["in_band"] and predictive["preview_fallbacks"] == 0, scenario
+        # bound with the lead the TAP017 rows miss it: REPORT.md judges that.)
+        assert predictive["in_band"], scenario
+        # Under TAP017 the forecast's margins cover the ground: no plan leaves the band ahead (the
+        # pulse from the entry outruns them for a few mass-steps, where the backstop holds the band).
+        if scenario.startswith("TAP017"):
+            assert predictive["preview_fallbacks"] == 0, scenario
         assert predictive["av_max"] <= max(t["a_max_m_s2"], 3.0 * bound), scenario
+
+
+def test_section_6_5_gives_the_layer_held_and_linear_at_two_steps(studies):
+    from maglev_tools.paper_studies.section_6_5 import LAYER_VARIANTS
+
+    out, summaries = studies
+    t = summaries["section_6_5"]
+    assert t["layer_variants"] == list(LAYER_VARIANTS)
+    assert "The predictive layer by input kind" in (out / "REPORT.md").read_text()
+    for scenario, row in t["scenarios"].items():
+        for label in LAYER_VARIANTS:
+            assert row[label]["in_band"], (scenario, label)
+        # Held inputs are other data than linear ones: the runs differ (not the same run twice).
+        assert row["predictive, held"]["av_max"] != row["predictive"]["av_max"], scenario
+    # Issue 26's marks on the demo row: a quarter step moves a_v,max by 1 % at most, for either
+    # input kind, and held and linear inputs agree within 3 %.
+    demo = t["scenarios"]["TAP017 EW, c = 1000 m/s, 218 km/h"]
+    linear, held = demo["predictive"]["av_max"], demo["predictive, held"]["av_max"]
+    assert abs(demo["predictive, quarter step"]["av_max"] / linear - 1) <= 0.01
+    assert abs(demo["predictive, held, quarter step"]["av_max"] / held - 1) <= 0.01
+    assert abs(held / linear - 1) <= 0.03
 
 
 def test_section_6_5_takes_the_lead_from_the_predictive_layers_horizon():

@@ -550,6 +550,41 @@ def write_report(out):
                   + "; against the bound with the mass at rest until it enters (lead 0, which the layer need not "
                   "obey) it " + ("does on every row." if not missed_at_rest
                                  else "misses on: " + "; ".join(missed_at_rest) + ".") + "\n")
+        variants = t.get("layer_variants", [])
+        if variants:
+            def change(new, old):
+                return 100.0 * (new / old - 1.0)
+
+            kind_rows, quarter, held_vs_linear = [], [], []
+            for scenario, row in t["scenarios"].items():
+                linear, held = row["predictive"], row["predictive, held"]
+                q_lin = change(row["predictive, quarter step"]["av_max"], linear["av_max"])
+                q_held = change(row["predictive, held, quarter step"]["av_max"], held["av_max"])
+                h_l = change(held["av_max"], linear["av_max"])
+                quarter += [(abs(q_lin), scenario + ", linear"), (abs(q_held), scenario + ", held")]
+                held_vs_linear.append((abs(h_l), scenario))
+                in_band = all(row[label]["in_band"] for label in ("predictive", *variants))
+                kind_rows.append([scenario, f"{linear['av_max']:.3f}", f"{q_lin:+.1f} %", f"{held['av_max']:.3f}",
+                                  f"{q_held:+.1f} %", f"{h_l:+.1f} %", f"{linear['jerk']:.0f} / {held['jerk']:.0f}",
+                                  f"{linear['av_max'] / row['lp_bound_lead']:.1f} / {held['av_max'] / row['lp_bound_lead']:.1f}",
+                                  "yes" if in_band else "no"])
+            md.append("\nThe predictive layer by input kind: linear inputs (input derivatives sent, as above) and "
+                      "held inputs (what `fmpy.simulate_fmu` and every FMI 3.0 importer send), each at the default "
+                      "internal step and at a quarter of it (a_v,max, m/s^2; the change at the quarter step; the "
+                      f"ratio to the bound with the lead of {lead_text}, both kinds against the bound of the "
+                      "linear run without the rule base):\n")
+            md.append(table(["scenario", "linear", "quarter step", "held", "quarter step", "held / linear",
+                             "peak jerk, linear / held (m/s^3)", f"a_v,max / bound, lead {lead_text}, linear / held",
+                             "gap in band, all four"], kind_rows))
+            worst_q, worst_h = max(quarter), max(held_vs_linear)
+            missed_q = [name for d, name in quarter if d > 1.0]
+            missed_h = [name for d, name in held_vs_linear if d > 3.0]
+            md.append(f"\nA quarter of the internal step moves a_v,max by {worst_q[0]:.1f} % at most ({worst_q[1]}); "
+                      f"held and linear inputs differ by {worst_h[0]:.1f} % at most ({worst_h[1]}). Issue 26 asks "
+                      "1 % and 3 %: " + ("met on every row" if not (missed_q or missed_h) else
+                                          "missed on " + "; ".join([*(f"{n} (quarter step)" for n in missed_q),
+                                                                     *(f"{n} (held / linear)" for n in missed_h)]))
+                      + ".\n")
         md.append("\nThe paper's F_max/p0 of Fig. 15, (G - p0 + f)/p0, is identically a_v,max / g (the mass row "
                   "reads M y'' = G - p0 + f), so its agreement with 'larger control efforts' says no more than "
                   "the a_v,max column; the constraint force F_c (`train.maxConstraintForce`, here over p0) is what "
@@ -559,29 +594,25 @@ def write_report(out):
                   "only the current gap and rate and must brake hard when the guideway's motion brings the gap to "
                   "an edge. The predictive layer (`control.previewHorizon` = 0.4 s, src/preview/) forecasts "
                   "the guideway under each mass from the model's own state (the beam's modes, the loads, the "
-                  "towers: the right one known for L/c ahead by the wave passage, the left one extrapolated "
-                  "to second order from its last input pieces, its acceleration fading in 0.5 s) and takes its ride "
-                  "target, jerk-limited, inside the interval of "
-                  "first moves from which a motion of the least peak acceleration keeps the band to the "
-                  "horizon (under resting ground, where the band binds at a_max, of the least peak from a fifth of "
-                  "a_max: a reserve for the horizon's next swing). The ride target (`control.rideFrequency` = 0.8 Hz) is rest at the height the band "
-                  "ahead admits with the least excursion: the LQR's own target, the nominal gap, follows the "
-                  "guideway, and where the guideway swings nearly the band's width that motion costs "
-                  "acceleration the band does not ask for (`control.rideFrequency` = 0 takes the LQR's target: "
-                  "BENCHMARKS.md section 8 gives both). It holds the band with a fraction of the reactive peak "
-                  "and jerk, and stays above the bound with its horizon's lead by the ratio in the last column. "
+                  "towers: the right one known for L/c ahead by the wave passage, beyond that the conditional mean "
+                  "of a Kalman filter on a Kanai-Tajimi ground model that takes the tower inputs as measurements, "
+                  "once per 5 ms sample of its own grid, whatever the importer sends) and plans each mass's ride "
+                  "over the horizon as the minimiser of a strongly convex program (comfort, rest at the height the "
+                  "band ahead admits at `control.rideFrequency` = 0.8 Hz, heavy terms beyond a_max, beyond "
+                  "`control.maxJerk` and outside the band shrunk by the forecast's expected error), once per "
+                  "sample, each mass holding its plan's jerk until the next. It holds the band with a fraction of "
+                  "the reactive peak and jerk, and stays above the bound with its horizon's lead by the ratio in "
+                  "the last column. "
                   "That lead is the one freedom of the horizon the bound grants: the layer may leave its rest before "
                   f"the entry, which alone takes the bound to {shares} of the lead-0 one on these rows. The rest of "
-                  "the ratio is the horizon's too: the bound knows the whole crossing, the layer 0.4 s of it, and a "
-                  "receding-horizon plan given the exact guideway 0.4 s ahead (`python/maglev_tools/receding_plan.py`: "
-                  "an LP every 5 ms, the least peak, then the least total acceleration, the mass resting until it "
-                  "enters) still needs some 85 % of "
-                  "the layer's peak on the 150 and 218 km/h rows (BENCHMARKS.md section 8). Where the ground's "
-                  "motion is not what the extrapolation of the towers expects (El Centro's 1-2 Hz shaking: "
-                  "centimetres off over the horizon) the plans alone let the gap leave the band by up to 0.7 mm; "
-                  "the reactive gap rule stays as a backstop, at five times its authority and without a ramp, and "
-                  "binds only in the last steps before the edge, so the band holds there too, at a peak that the "
-                  "bound shows the band itself demands. "
+                  "the ratio is the horizon's and the forecast's: the bound knows the whole crossing, the layer "
+                  "0.4 s of it and the ground only from its samples; a receding-horizon plan given the exact "
+                  "guideway 0.4 s ahead (`python/maglev_tools/receding_plan.py`: an LP every 5 ms, the least peak, "
+                  "then the least total acceleration, the mass resting until it enters) needs 1.0-2.2 times the "
+                  "bound at rest on these rows, the layer 1.1-2.3 times that (BENCHMARKS.md section 8). Where the "
+                  "ground moves faster than the forecast's margins allow for (El Centro's 1-2 Hz shaking) the "
+                  "reactive gap rule stays as a backstop in the last steps before the band's edge, so the band "
+                  "holds there too. "
                   "The on-board knowledge of the bridge's state it assumes is an idealisation "
                   "(docs/INTERPRETATION.md).\n")
     md.append(figure_links(out, s, "section_6_5"))

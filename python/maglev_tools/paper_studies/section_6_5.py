@@ -3,7 +3,8 @@ the peak jerk with no rule base, the reactive rule base and the predictive layer
 peak acceleration of any trajectory that keeps the gap in the band, python/maglev_tools/lp_bound.py).
 
 MG-1, a_max = 0.5 m/s^2, dh = 0.02 m, smooth rail, 16 modes, the FMU's step (5 ms), tower inputs
-linear over each step (with derivatives). Scenarios: the TAP017 EW record as the demo (entry 42.5 s;
+linear over each step (with derivatives); the predictive layer also with held inputs and each kind
+at a quarter of the default internal step (LAYER_VARIANTS). Scenarios: the TAP017 EW record as the demo (entry 42.5 s;
 the ground options apply) at c = 1000 m/s and 218 km/h, 300 km/h, and c = 500 m/s at 218 km/h; a
 0.1 m raised-cosine tower pulse of 1 s starting at the entry, 218 km/h; without --quick also
 c = 1000 m/s at 150, 250 and 350 km/h, the pulse ending at the entry and the pulse ending a second
@@ -26,7 +27,7 @@ import numpy as np
 
 from ..lp_bound import crossing_bound
 from ..records import Record, displacement, read_record
-from ..runner import Case, crossing_window, run_cases
+from ..runner import Case, calculated_parameters, crossing_window, run_cases
 from ..studies import (MG1, Ground, Study, add_ground_options, default_record_path, last_mass, legend_below,
                         parser, progress, setup_matplotlib)
 from ..variables import ModelVariables
@@ -38,6 +39,12 @@ PREVIEW = 0.4
 CONFIGS = {"no rule base": {"control.constraints": False},
            "reactive": {"control.constraints": True, "control.previewHorizon": 0.0},
            "predictive": {"control.constraints": True, "control.previewHorizon": PREVIEW}}
+# The predictive layer again with the inputs held over each communication step (what
+# fmpy.simulate_fmu and every FMI 3.0 importer send), and both kinds at a quarter of the default
+# internal step: (input derivatives sent, divisor of the internal step). The configurations
+# above have linear inputs at the default step.
+LAYER_VARIANTS = {"predictive, held": (False, 1), "predictive, quarter step": (True, 4),
+                  "predictive, held, quarter step": (False, 4)}
 # Guideway samples recorded before the first mass's entry beyond the lead (s): some samples at rest
 # ahead of the first free one, so that the lead is never cut short by the start of the window.
 PRE_ENTRY_MARGIN = 0.1
@@ -112,6 +119,12 @@ def main(argv=None):
             p = {**base, **extra, "train.entryTime": entry}
             cases.append(Case(p, start=start, ground=record, step=STEP, histories=tuple(names),
                               tag={"scenario": scenario, "config": label}))
+        layer = {**base, **CONFIGS["predictive"], "train.entryTime": entry}
+        internal_step = calculated_parameters(dict(layer), args.fmu)["solver.internalStep"]
+        for label, (derivatives, divisor) in LAYER_VARIANTS.items():
+            p = {**layer, **({"solver.timeStep": internal_step / divisor} if divisor > 1 else {})}
+            cases.append(Case(p, start=start, ground=record, step=STEP, histories=tuple(names),
+                              input_derivatives=derivatives, tag={"scenario": scenario, "config": label}))
     results = run_cases(cases, args.fmu, jobs=args.jobs, progress=progress(args), desc="section 6.5")
     h0 = MG1["vehicle.nominalGap"]
     table = {}
@@ -144,7 +157,7 @@ def main(argv=None):
     csv_rows = []
     for scenario, row in table.items():
         bound, bound_lead = row["lp_bound"], row["lp_bound_lead"]
-        for label in CONFIGS:
+        for label in [*CONFIGS, *LAYER_VARIANTS]:
             q = row[label]
             q["ratio_to_bound"] = q["av_max"] / bound if bound > 0 else None
             q["ratio_to_bound_lead"] = q["av_max"] / bound_lead if bound_lead > 0 else None
@@ -174,13 +187,16 @@ def main(argv=None):
     legend_below(ax, ncol=4)
     fig.tight_layout()
     study.figure(fig, "section_6_5.png")
-    study.summary.update({"scenarios": table, "a_max_m_s2": A_MAX, "gap_band_m": DH, "step_s": STEP})
+    study.summary.update({"scenarios": table, "a_max_m_s2": A_MAX, "gap_band_m": DH, "step_s": STEP,
+                          "layer_variants": list(LAYER_VARIANTS)})
     print(f"Section 6.5 against the LP bound (a_max = {A_MAX} m/s2, dh = {DH} m, dt = {STEP} s, 16 modes)")
     for scenario, row in table.items():
         parts = [f"{label}: {row[label]['av_max']:.3f} m/s2, gap {row[label]['min_gap']:.4f}..{row[label]['max_gap']:.4f} m, "
                  f"jerk {row[label]['jerk']:.0f} m/s3" for label in CONFIGS]
         print(f"  {scenario}: " + "; ".join(parts) + f"; LP bound {row['lp_bound']:.3f} m/s2, "
               f"with a lead of {row['bound_lead_s']:g} s {row['lp_bound_lead']:.3f} m/s2")
+        print("    predictive by input kind: " + "; ".join(f"{label.removeprefix('predictive, ')} {row[label]['av_max']:.3f}"
+                                                         for label in LAYER_VARIANTS))
     print(f"(predictive: control.previewHorizon = {PREVIEW} s, control.maxJerk default)")
     return study.finish()
 
