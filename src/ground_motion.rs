@@ -57,6 +57,10 @@ pub struct InputPiece {
     pub right: LinearInput,
     /// Since when each tower's input (left, right) has been at rest, None while it moves (s).
     pub rest_since: [Option<f64>; 2],
+    /// Length of the last interval that ended (s; 0 before the first ended).
+    pub last_interval: f64,
+    /// Whether each tower's input (left, right) has had a rate: it is linear, not held.
+    pub rates_given: [bool; 2],
 }
 
 /// The towers' horizontal displacements d_x0(t), d_xL(t), the support movements of eq. (4):
@@ -77,6 +81,11 @@ pub struct TowerMotion {
     /// Since when each tower's input (left, right) has been at rest: no rate and the value it
     /// had; None while it moves (s).
     rest_since: [Option<f64>; 2],
+    /// Length of the last communication interval that ended (s; 0 before the first ended).
+    last_interval: f64,
+    /// Whether each tower's input (left, right) has had a rate since the start: the importer
+    /// sends linear inputs, not held ones (`hold_lag`).
+    rates_given: [bool; 2],
 }
 
 impl TowerMotion {
@@ -90,6 +99,8 @@ impl TowerMotion {
             right: LinearInput::default(),
             history,
             rest_since: [Some(start); 2],
+            last_interval: 0.0,
+            rates_given: [false; 2],
         }
     }
 
@@ -97,6 +108,7 @@ impl TowerMotion {
     pub fn is_finite(&self) -> bool {
         let inputs = [self.start, self.left.value, self.left.rate, self.right.value, self.right.rate];
         inputs.iter().all(|x| x.is_finite())
+            && self.last_interval.is_finite()
             && self.lag.is_none_or(f64::is_finite)
             && self.history.iter().all(|(t, x)| t.is_finite() && x.value.is_finite() && x.rate.is_finite())
             && self.rest_since.iter().flatten().all(|t| t.is_finite())
@@ -104,7 +116,14 @@ impl TowerMotion {
 
     /// The current piece.
     pub fn piece(&self) -> InputPiece {
-        InputPiece { start: self.start, left: self.left, right: self.right, rest_since: self.rest_since }
+        InputPiece {
+            start: self.start,
+            left: self.left,
+            right: self.right,
+            rest_since: self.rest_since,
+            last_interval: self.last_interval,
+            rates_given: self.rates_given,
+        }
     }
 
     /// Starts the piece of the interval from `start`; the current one joins the history. A
@@ -124,6 +143,12 @@ impl TowerMotion {
                 None => Some(start),
             };
         }
+        for (given, new) in self.rates_given.iter_mut().zip([left, right]) {
+            *given |= new.rate != 0.0;
+        }
+        if elapsed > 0.0 {
+            self.last_interval = elapsed;
+        }
         self.start = start;
         self.left = left;
         self.right = right;
@@ -136,6 +161,21 @@ impl TowerMotion {
         }
         (self.start, self.left, self.right) = (before.start, before.left, before.right);
         self.rest_since = before.rest_since;
+        self.last_interval = before.last_interval;
+        self.rates_given = before.rates_given;
+    }
+
+    /// How far a tower's input (0 left, 1 right) lags the ground it samples, on average (s):
+    /// half the last interval while the input has never had a rate, as an importer that holds
+    /// its samples gives it (fmpy's `simulate_fmu`, every FMI 3.0 importer), else 0. A held
+    /// input keeps each sample's value over its interval. The kind is the importer's, not the
+    /// data's: a decision on each piece (a rate of 0, a jump) would switch on round-off.
+    pub fn hold_lag(&self, tower: usize) -> f64 {
+        if self.rates_given[tower] {
+            0.0
+        } else {
+            0.5 * self.last_interval
+        }
     }
 
     /// Forgets the pieces that no time from `t` on reaches back to (t - lag and later).
@@ -256,5 +296,27 @@ mod tests {
             nanoseconds.forget_before(node);
         }
         assert!(differing_boundaries > 10, "the grids must differ somewhere: {differing_boundaries}");
+    }
+
+    /// Held inputs lag the ground by half the last interval (none before the first has
+    /// ended); one rate makes the input linear from then on; taking a piece back restores both.
+    #[test]
+    fn a_held_input_lags_by_half_an_interval() {
+        let held = |value| LinearInput { value, rate: 0.0 };
+        let mut motion = TowerMotion::new(Some(0.08), 0.0);
+        motion.set_inputs(0.0, held(0.0), held(0.0));
+        assert_eq!(motion.hold_lag(0), 0.0);
+        motion.set_inputs(0.01, held(1e-3), held(0.0));
+        assert_eq!(motion.hold_lag(0), 0.005);
+        motion.set_inputs(0.02, held(1e-3), held(0.0));
+        assert_eq!(motion.hold_lag(0), 0.005, "the same value again: still held");
+        let before = motion.piece();
+        motion.set_inputs(0.025, LinearInput { value: 2e-3, rate: 0.1 }, held(0.0));
+        assert_eq!(motion.hold_lag(0), 0.0, "a linear input");
+        motion.revert_to(before);
+        assert_eq!(motion.hold_lag(0), 0.005);
+        motion.set_inputs(0.025, LinearInput { value: 2e-3, rate: 0.1 }, held(0.0));
+        motion.set_inputs(0.03, held(1e-3), held(0.0));
+        assert_eq!(motion.hold_lag(0), 0.0, "linear once, linear since");
     }
 }

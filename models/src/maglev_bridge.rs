@@ -73,8 +73,9 @@ pub const SCENARIO_ENTRY_TIME: f64 = 0.5;
 /// constraint layer's parameters and its count of plans that failed; 6: the first-order hold of
 /// inputs given without their derivative, and since when the tower inputs rest; 7: the predictive
 /// layer's ride target; 8: the towers' vertical inputs and motion; 9: the predictive layer's
-/// tuning and its estimate of the towers' motion).
-const STATE_VERSION: u32 = 9;
+/// tuning and its estimate of the towers' motion; 10: the last communication interval and
+/// whether the inputs have had rates, for the lag of held inputs).
+const STATE_VERSION: u32 = 10;
 
 /// The default scenario's parameters: MG-1 at v_res,1, wave speed 1000 m/s, wave passage.
 pub fn scenario() -> Parameters {

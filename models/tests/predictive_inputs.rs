@@ -115,40 +115,45 @@ fn round_off_in_the_samples_moves_the_ride_by_round_off() {
 #[test]
 fn noise_of_a_tenth_of_a_millimetre_on_the_samples_keeps_the_band_and_the_peak() {
     // sigma = 0.1 mm on every held sample: the estimator weighs it against its ground model. The
-    // band holds on every row; a_v,max stays within 1.25 x the noiseless run's on the pulses
-    // before the entry (1.04 and 1.19 measured). On TAP017 at 218 km/h it is 1.33 x (0.519 ->
-    // 0.690 m/s^2, the issue's goal 1.25 x not met; the layer of issue 13 went to 6.2 m/s^2),
-    // asserted below 1.5 x.
+    // band holds on every row and a_v,max stays within the issue's 1.25 x the noiseless run's:
+    // 1.03 and 1.18 measured on the pulses before the entry, 1.24 on TAP017 at 218 km/h (0.509
+    // -> 0.632 m/s^2; the layer of issue 13 went to 6.2 m/s^2).
     let noisy = Inputs { held: true, noise: 1e-4 };
-    for (ground, ratio) in [(Ground::Pulse(-2.0), 1.25), (Ground::Pulse(-1.0), 1.25), (Ground::Tap017, 1.5)] {
+    for ground in [Ground::Pulse(-2.0), Ground::Pulse(-1.0), Ground::Tap017] {
         let p = row(Parameters::mg1(), ground);
         let clean = peak_in_band(&run(&p, ground, HELD));
         let with_noise = peak_in_band(&run(&p, ground, noisy));
         println!("a_v,max {clean:.3} m/s^2 clean, {with_noise:.3} with noise");
-        assert!(with_noise <= ratio * clean, "{clean} {with_noise}");
+        assert!(with_noise <= 1.25 * clean, "{clean} {with_noise}");
     }
 }
 
 #[test]
 fn held_and_linear_samples_give_the_same_peak_within_three_percent() {
     // The layer measures the samples, not the rates an importer sends with them; the physics
-    // keeps the inputs as given (held samples lag the linear ones by half a step: the guideway
-    // differs by up to 0.7 mm on TAP017 without the rule base, and the LP bound is 0.332 held
-    // against 0.337 linear). Measured (held against linear): TAP017 at 150 / 218 km/h +1.1 /
-    // +1.6 %, c = 500 m/s -1.1 %, the pulse ending 1 s before the entry +0.2 %, ending at the
-    // entry +2.1 %; from the entry -3.9 % (asserted within 5 %), and 300 / 350 km/h +5.1 /
-    // +4.0 % (not here): the issue's 3 % is not met on those three.
-    let mut c500 = row(Parameters::mg1(), Ground::Tap017);
-    c500.ground.wave_speed = 500.0;
-    let mut slow = row(Parameters::mg1(), Ground::Tap017);
-    slow.train.speed = 150.0 / 3.6;
+    // keeps the inputs as given, and a held sample reaches the beam half an interval behind the
+    // ground on average, which the forecast follows (`TowerMotion::hold_lag`; without it held
+    // inputs gave +5.1 / +4.0 % at 300 / 350 km/h). Measured (held against linear): TAP017 at
+    // 150 / 218 / 300 / 350 km/h 0.0 / -0.4 / -0.6 / -0.5 %, c = 500 m/s -0.7 %, the pulse
+    // ending 1 s before the entry +0.2 %, ending at the entry +2.1 %; from the entry -4.1 %
+    // (asserted within 5 %: the issue's 3 % is not met there, held being the lower).
+    let with = |speed: f64, wave_speed: f64| {
+        let mut p = row(Parameters::mg1(), Ground::Tap017);
+        (p.train.speed, p.ground.wave_speed) = (speed / 3.6, wave_speed);
+        (p, Ground::Tap017, 0.03)
+    };
+    let pulse = |shift: f64, tolerance: f64| {
+        (row(Parameters::mg1(), Ground::Pulse(shift)), Ground::Pulse(shift), tolerance)
+    };
     let rows = [
-        (slow, Ground::Tap017, 0.03),
-        (row(Parameters::mg1(), Ground::Tap017), Ground::Tap017, 0.03),
-        (c500, Ground::Tap017, 0.03),
-        (row(Parameters::mg1(), Ground::Pulse(-2.0)), Ground::Pulse(-2.0), 0.03),
-        (row(Parameters::mg1(), Ground::Pulse(-1.0)), Ground::Pulse(-1.0), 0.03),
-        (row(Parameters::mg1(), Ground::Pulse(0.0)), Ground::Pulse(0.0), 0.05),
+        with(150.0, 1000.0),
+        with(218.0, 1000.0),
+        with(300.0, 1000.0),
+        with(350.0, 1000.0),
+        with(218.0, 500.0),
+        pulse(-2.0, 0.03),
+        pulse(-1.0, 0.03),
+        pulse(0.0, 0.05),
     ];
     for (p, ground, tolerance) in rows {
         let (held, linear) = (peak_in_band(&run(&p, ground, HELD)), peak_in_band(&run(&p, ground, LINEAR)));
@@ -162,9 +167,9 @@ fn a_quarter_of_the_internal_step_moves_the_held_ride_by_under_one_percent() {
     // The estimate changes only at its samples and the layer plans once per sample, its jerk
     // held between (a sampled-data controller): the internal step changes only the integration
     // (issue 26: +9.8 % on TAP017 and +22 % on the pulse from the entry with held inputs
-    // before). Measured 0.0 % on TAP017 at 218 km/h and -0.3 % at c = 500 m/s; on the pulses
-    // ending at the entry and from it -1.3 % and +1.0 % (asserted within 1.5 %: the issue's
-    // 1 % not met on the first).
+    // before). Measured +0.1 % on TAP017 at 218 km/h and at c = 500 m/s; on the pulses ending
+    // at the entry and from it -1.3 % and +1.2 % (asserted within 1.5 %: the issue's 1 % not
+    // met on these two).
     let mut c500 = row(Parameters::mg1(), Ground::Tap017);
     c500.ground.wave_speed = 500.0;
     let rows = [

@@ -11,7 +11,9 @@
 //! keeps the estimate of its displacement, velocity and soil-filter state (`tower_estimate`).
 //! Only the values at the communication points are measured, not the rates an importer may
 //! send: held and linear inputs give the layer the same knowledge, and the internal step cannot
-//! change it. The right tower is known for L / c ahead by the wave passage (the left one's inputs
+//! change it. A held input reaches the beam half an interval behind the ground on average, and
+//! the forecast of what the beam will be given lags by as much (`TowerMotion::hold_lag`). The
+//! right tower is known for L / c ahead by the wave passage (the left one's inputs
 //! as given); beyond that, and for the left tower, the forecast is the estimate's conditional
 //! mean, continued from the inputs as given now (the beam's state is their response).
 //!

@@ -1,7 +1,8 @@
 //! The towers' motion ahead as the predictive layer forecasts it (`TowerKnowledge`): the left
 //! tower (and the right one without a lag) from its estimate (`tower_estimate`), the right one,
 //! with wave passage, the left one's inputs for the first L / c of the horizon, as they were
-//! given (that part of the future is known).
+//! given (that part of the future is known); a held input's forecast lags the ground's by half
+//! an interval, as the beam will be given it.
 
 use super::tower_estimate::{ChannelEstimate, GroundModel};
 use crate::beam::SupportMotion;
@@ -28,11 +29,14 @@ impl TowerKnowledge<'_> {
             let (d, v) = channel.forecast(self.model, t, ahead);
             (now + d - channel.forecast(self.model, t, 0.0).0, v)
         };
-        let left = |ahead: f64| from(&self.estimate[0], left_now, ahead);
+        // A held input reaches the physics half an interval late on average (`hold_lag`): the
+        // forecast of what the beam will be given lags the ground's by as much.
+        let lagged = |tower: usize, ahead: f64| (ahead - self.inputs.hold_lag(tower)).max(0.0);
+        let left = |ahead: f64| from(&self.estimate[0], left_now, lagged(0, ahead));
         let right = match self.inputs.lag() {
             Some(lag) if ahead <= lag => self.inputs.motion_at(t + ahead).1,
             Some(lag) => left(ahead - lag),
-            None => from(&self.estimate[1], right_now, ahead),
+            None => from(&self.estimate[1], right_now, lagged(1, ahead)),
         };
         SupportMotion { left: left(ahead), right }
     }

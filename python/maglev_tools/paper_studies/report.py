@@ -555,6 +555,10 @@ def write_report(out):
             def change(new, old):
                 return 100.0 * (new / old - 1.0)
 
+            def percent(x):
+                """x (%) to a tenth, signed; a change that rounds to zero is 0.0, not -0.0."""
+                return f"{round(x, 1) or 0.0:+.1f} %"
+
             kind_rows, quarter, held_vs_linear = [], [], []
             for scenario, row in t["scenarios"].items():
                 linear, held = row["predictive"], row["predictive, held"]
@@ -564,8 +568,8 @@ def write_report(out):
                 quarter += [(abs(q_lin), scenario + ", linear"), (abs(q_held), scenario + ", held")]
                 held_vs_linear.append((abs(h_l), scenario))
                 in_band = all(row[label]["in_band"] for label in ("predictive", *variants))
-                kind_rows.append([scenario, f"{linear['av_max']:.3f}", f"{q_lin:+.1f} %", f"{held['av_max']:.3f}",
-                                  f"{q_held:+.1f} %", f"{h_l:+.1f} %", f"{linear['jerk']:.0f} / {held['jerk']:.0f}",
+                kind_rows.append([scenario, f"{linear['av_max']:.3f}", percent(q_lin), f"{held['av_max']:.3f}",
+                                  percent(q_held), percent(h_l), f"{linear['jerk']:.0f} / {held['jerk']:.0f}",
                                   f"{linear['av_max'] / row['lp_bound_lead']:.1f} / {held['av_max'] / row['lp_bound_lead']:.1f}",
                                   "yes" if in_band else "no"])
             md.append("\nThe predictive layer by input kind: linear inputs (input derivatives sent, as above) and "
