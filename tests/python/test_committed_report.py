@@ -1,8 +1,10 @@
 """docs/report/REPORT.md, the committed full run of the paper's studies, against what the FMU gives
-now: the fast studies whose rows do not depend on --quick (Tables 1-2, TR06) and the vertical
+now: the fast studies whose rows do not depend on --quick (Tables 1-2, TR06), the vertical
 study's --quick rows (its 218 km/h rows at c = 1000 m/s and their convergence, a subset of the
-full run's) are regenerated through the FMU, and every table row they print must stand in the
-committed report's section as it is, digit for digit. A change to the model that moves a printed
+full run's) and section 6.5's --quick rows (the demo row and the pulse from the entry, each
+controller, the predictive layer with held and linear inputs at two steps) are regenerated
+through the FMU, and every table row they print must stand in the committed report's section as
+it is, digit for digit. A change to the model that moves a printed
 digit fails here: regenerate the report as its last section says (`maglev-bridge study all`, then
 `maglev-bridge study report --export docs/report`)."""
 
@@ -14,7 +16,7 @@ import pytest
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 COMMITTED = os.path.join(ROOT, "docs", "report", "REPORT.md")
 # Sections whose every table row the fast studies regenerate exactly.
-SECTIONS = ("Tables 1 and 2", "Section 6.1", "Vertical ground motion")
+SECTIONS = ("Tables 1 and 2", "Section 6.1", "Vertical ground motion", "Section 6.5 against the physical limit")
 IMAGE = re.compile(r"!\[[^\]]*\]\(([^)\s]+)\)")
 
 
@@ -47,13 +49,14 @@ def iter_equal(a, b):
 
 @pytest.fixture(scope="module")
 def regenerated(fmu, tmp_path_factory):
-    from maglev_tools.paper_studies import report, tables, tr06, vertical
+    from maglev_tools.paper_studies import report, section_6_5, tables, tr06, vertical
 
     out = tmp_path_factory.mktemp("report")
     common = ["--out", str(out), "--no-progress", "--fmu", fmu]
     tables.main(common)
     tr06.main(common)
     vertical.main(common + ["--quick"])
+    section_6_5.main(common + ["--quick"])
     with open(report.write_report(str(out)), encoding="utf-8") as f:
         return sections(f.read())
 
