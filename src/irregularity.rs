@@ -16,6 +16,7 @@
 //! grid of spacing <= min_wavelength / 8 by FFT and interpolated by cubic Hermite polynomials.
 
 use crate::parameters::TrackParameters;
+use crate::splitmix64::SplitMix64;
 use std::f64::consts::PI;
 
 /// A generated, periodic rail profile.
@@ -53,7 +54,7 @@ impl RailProfile {
         let spacing = period / points as f64;
         let step = 2.0 * PI / period;
         let (low, high) = (2.0 * PI / track.max_wavelength, 2.0 * PI / track.min_wavelength);
-        let mut random = SplitMix64(track.seed);
+        let mut random = SplitMix64::new(track.seed);
         let mut heights = vec![(0.0, 0.0); points];
         let mut slopes = vec![(0.0, 0.0); points];
         for j in 1..points / 2 {
@@ -112,24 +113,6 @@ impl RailProfile {
             + (3.0 * t2 - 2.0 * t) * m1)
             / self.spacing;
         (height, slope)
-    }
-}
-
-/// SplitMix64: a tiny, well-mixed, platform-independent generator.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1) with 53 random bits.
-    fn next_unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
 }
 

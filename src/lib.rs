@@ -38,6 +38,7 @@ pub mod parameter_ranges;
 pub mod parameters;
 pub mod preview;
 pub mod simulation;
+pub mod splitmix64;
 pub mod time_grid;
 pub mod vehicle;
 

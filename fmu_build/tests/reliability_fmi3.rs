@@ -11,6 +11,7 @@ mod reliability_fmi3_standard;
 
 use fmi3_export::ffi::*;
 use fmi_test_harness::fmi3::{sequence, FmuLibrary, Functions, Instance, FUNCTION_NAMES};
+use maglev_bridge::splitmix64::SplitMix64;
 use maglev_models::maglev_bridge::{interface, DEFAULT_SLOTS};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -640,19 +641,11 @@ fn a_forged_fmu_state_whose_time_is_not_the_model_s_is_refused() {
     assert!(target.last_error().contains("never initialized"), "{}", target.last_error());
 }
 
-fn splitmix(state: &mut u64) -> u64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
-}
-
 fn random_sequences(f: &Functions, model: &sequence::Model, seed: u64, sequences: u64) -> usize {
     let mut calls = 0;
     for k in 0..sequences {
-        let mut state = seed ^ k.wrapping_mul(0x2545_f491_4f6c_dd1d);
-        let bytes: Vec<u8> = (0..64).flat_map(|_| splitmix(&mut state).to_le_bytes()).collect();
+        let mut random = SplitMix64::new(seed ^ k.wrapping_mul(0x2545_f491_4f6c_dd1d));
+        let bytes: Vec<u8> = (0..64).flat_map(|_| random.next_u64().to_le_bytes()).collect();
         let run = std::panic::catch_unwind(|| unsafe { sequence::run(f, model, &bytes) });
         match run {
             Ok(n) => calls += n,

@@ -10,18 +10,11 @@ mod reliability_common;
 use fmi_test_harness::file_uri;
 use fmi_test_harness::sequence::{self, Model};
 use fmi_test_harness::Functions;
+use maglev_bridge::splitmix64::SplitMix64;
 use maglev_models::{ground_motion, maglev_bridge as bridge};
 use reliability_common::*;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-
-fn splitmix(state: &mut u64) -> u64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
-}
 
 /// MaglevBridge.so's functions and the interpreter's view of the model.
 fn maglev_bridge_fmu() -> (Functions, Model) {
@@ -44,9 +37,9 @@ fn random_sequences(f: &Functions, model: &Model, default_seed: u64) -> usize {
     let start = Instant::now();
     let mut calls = 0;
     for k in 0..sequences {
-        let mut state = seed ^ k.wrapping_mul(0x2545_f491_4f6c_dd1d);
+        let mut random = SplitMix64::new(seed ^ k.wrapping_mul(0x2545_f491_4f6c_dd1d));
         // 2 KiB of choices: a sequence of roughly a hundred calls.
-        let bytes: Vec<u8> = (0..256).flat_map(|_| splitmix(&mut state).to_le_bytes()).collect();
+        let bytes: Vec<u8> = (0..256).flat_map(|_| random.next_u64().to_le_bytes()).collect();
         let run = std::panic::catch_unwind(|| unsafe { sequence::run(f, model, &bytes) });
         match run {
             Ok(n) => calls += n,

@@ -7,6 +7,7 @@
 
 mod reliability_common;
 
+use maglev_bridge::splitmix64::SplitMix64;
 use reliability_common::*;
 use std::ffi::c_int;
 
@@ -353,21 +354,6 @@ fn corrupted_truncated_and_foreign_states_are_refused() {
     others.check();
 }
 
-/// Tiny deterministic generator (SplitMix64) for the mutation tests.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
-
 #[test]
 fn states_mutated_behind_a_valid_checksum_never_crash() {
     // The checksum catches accidents; this is the malicious case: the payload is changed and
@@ -380,7 +366,7 @@ fn states_mutated_behind_a_valid_checksum_never_crash() {
     i.free_state(s);
     let l = layout(&bytes);
     let target = Inst::new("mutated");
-    let mut rng = Rng(0x5eed);
+    let mut rng = SplitMix64::new(0x5eed);
     let (mut accepted, mut refused_n) = (0, 0);
     let gap = vr("vehicle[1].gap");
     for _ in 0..1500 {
@@ -391,7 +377,7 @@ fn states_mutated_behind_a_valid_checksum_never_crash() {
                 0 => b[at] ^ (1 << rng.below(8)),
                 1 => 0xff,
                 2 => 0,
-                _ => rng.next() as u8,
+                _ => rng.next_u64() as u8,
             };
         }
         fix_checksum(&mut b);

@@ -20,6 +20,7 @@
 //! rest_fade=0.1 moving_velocity=0.05
 //! backstop_authority=5 ground_frequency=3 ground_damping=0.6 ground_intensity=0.2
 //! sample_period=0.005 input_noise=1e-4`.
+use maglev_bridge::splitmix64::SplitMix64;
 use maglev_bridge::{LinearInput, Parameters, Simulation};
 use maglev_models::records::read_peer;
 use std::io::Write;
@@ -229,31 +230,22 @@ fn set_tuning(
 /// seeded generator (splitmix64 and the Box-Muller transform), so that a run is reproducible.
 struct SampleNoise {
     deviation: f64,
-    state: u64,
+    random: SplitMix64,
     next: f64,
 }
 
 impl SampleNoise {
     fn new(deviation: f64, seed: u64) -> Self {
-        let mut noise = SampleNoise { deviation, state: seed, next: 0.0 };
+        let mut noise = SampleNoise { deviation, random: SplitMix64::new(seed), next: 0.0 };
         noise.next = noise.draw();
         noise
-    }
-
-    fn uniform(&mut self) -> f64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
     }
 
     fn draw(&mut self) -> f64 {
         if self.deviation == 0.0 {
             return 0.0;
         }
-        let (u, v) = (1.0 - self.uniform(), self.uniform());
-        self.deviation * (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
+        self.deviation * self.random.next_normal()
     }
 
     /// The noise of the sample now and of the next one.

@@ -3,6 +3,7 @@
 //! a quarter of the internal step, and every preset. MG-1 (unless said) at 218 km/h, c = 1000
 //! m/s, dh = 0.02 m, a_max = 0.5 m/s^2, the default horizon, 16 modes, 5 ms communication steps,
 //! the default internal step; the rows are those of REPORT.md section 6.5.
+use maglev_bridge::splitmix64::SplitMix64;
 use maglev_bridge::{LinearInput, Parameters, Simulation};
 use maglev_models::records::{read_peer, DisplacementRecord};
 
@@ -46,24 +47,6 @@ fn row(preset: Parameters, ground: Ground) -> Parameters {
     p
 }
 
-/// Deterministic white noise: splitmix64 and Box-Muller.
-struct Noise(u64);
-
-impl Noise {
-    fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn normal(&mut self) -> f64 {
-        let (u, v) = (1.0 - self.uniform(), self.uniform());
-        (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
-    }
-}
-
 /// Runs a row to a second after the crossing: the simulation at its end.
 fn run(p: &Parameters, ground: Ground, inputs: Inputs) -> Simulation {
     let record = matches!(ground, Ground::Tap017).then(tap017);
@@ -75,14 +58,14 @@ fn run(p: &Parameters, ground: Ground, inputs: Inputs) -> Simulation {
         }
         _ => 0.0,
     };
-    let mut noise = Noise(1);
+    let mut noise = SplitMix64::new(1);
     let mut sim = Simulation::new(p.clone()).unwrap();
     let end = p.crossing_window().1 + 1.0;
-    let mut next = signal(0.0) + inputs.noise * noise.normal();
+    let mut next = signal(0.0) + inputs.noise * noise.next_normal();
     while sim.time() < end - 1e-9 {
         let t = sim.time();
         let now = next;
-        next = signal(t + COMMUNICATION) + inputs.noise * noise.normal();
+        next = signal(t + COMMUNICATION) + inputs.noise * noise.next_normal();
         let rate = if inputs.held { 0.0 } else { (next - now) / COMMUNICATION };
         let input = LinearInput { value: now, rate };
         sim.advance(COMMUNICATION, input, input).unwrap();
