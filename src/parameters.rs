@@ -176,7 +176,8 @@ pub struct PreviewTuning {
     pub ground_intensity: f64,
     /// The period of the estimator's samples of the tower inputs (s), on its own grid from the
     /// start: the value of the importer's input pieces there, whatever the communication and
-    /// internal steps (the section 6.5 rows' communication step).
+    /// internal steps (the section 6.5 rows' communication step; more than 0.1 ms and less
+    /// than 10 s).
     pub sample_period: f64,
     /// The standard deviation of the noise on each tower-input sample the estimator assumes (m;
     /// `control.inputNoise`): a measured tower displacement (the demo and pulse rows and their
@@ -232,7 +233,8 @@ impl PreviewTuning {
             ("control.preview.backstopAuthority", self.backstop_authority, 0.0, 1e6),
             ("control.preview.groundFrequency", self.ground_frequency, 0.0, 1e6),
             ("control.preview.groundIntensity", self.ground_intensity, 0.0, 1e6),
-            ("control.preview.samplePeriod", self.sample_period, 0.0, 1e3),
+            // Each internal step takes every sample due in it: not too many.
+            ("control.preview.samplePeriod", self.sample_period, 1e-4, 10.0),
         ];
         for (name, value, low, high) in values {
             if !(value > low && value < high) {

@@ -230,3 +230,23 @@ fn a_held_run_restored_from_its_snapshot_continues_bit_for_bit() {
     assert_eq!(again.state().maxima, whole.state().maxima);
     assert_eq!(again.state().preview_fallbacks, whole.state().preview_fallbacks);
 }
+
+#[test]
+fn a_snapshot_whose_samples_lag_its_time_is_refused() {
+    // The estimator takes every sample due at each node: a state whose next sample lies far
+    // from its time (a corrupted blob) would take millions of them in one step. It is refused
+    // on restore, as any state that no run can reach.
+    let ground = Ground::Pulse(0.0);
+    let p = row(Parameters::mg1(), ground);
+    let mut sim = Simulation::new(p).unwrap();
+    let input = LinearInput { value: 0.0, rate: 0.0 };
+    for _ in 0..100 {
+        sim.advance(COMMUNICATION, input, input).unwrap();
+    }
+    assert!(Simulation::restore(sim.snapshot()).is_ok());
+    for shift in [-1e6, 1.0, f64::MAX] {
+        let mut snapshot = sim.snapshot();
+        snapshot.state.preview.as_mut().expect("the layer's state").ground.start += shift;
+        assert!(Simulation::restore(snapshot).is_err(), "the estimate's start moved by {shift} s");
+    }
+}

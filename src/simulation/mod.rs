@@ -339,6 +339,7 @@ impl Simulation {
         let mut sim = Self::new(snapshot.parameters)?;
         let (n, k) = (sim.beam.modes(), sim.offsets.len());
         let s = &snapshot.state;
+        let node_time = TimeGrid { start: s.grid_start, step: sim.step }.node_time(s.node);
         let consistent = s.q.len() == n
             && s.qd.len() == n
             && s.qdd.len() == n
@@ -354,7 +355,7 @@ impl Simulation {
             && s.support.is_finite()
             && s.maxima.is_finite()
             && match (&sim.preview, &s.preview) {
-                (Some(layer), Some(state)) => layer.fits(state, k),
+                (Some(layer), Some(state)) => layer.fits(state, k, node_time, sim.step),
                 (None, None) => true,
                 _ => false,
             };
