@@ -119,9 +119,9 @@ impl PreviewLayer {
         }
     }
 
-    /// Whether `state` is one of this layer for `masses` masses at the grid node `node_time` of steps of `step` seconds: also its next sample within a
-    /// step and a period of the node, as `measure` leaves it (a state whose samples lag further
-    /// would take that many samples at once).
+    /// Whether `state` is one of this layer for `masses` masses at the grid node `node_time` of
+    /// steps of `step` seconds: also its next sample within a step and a period of the node, as
+    /// `measure` leaves it (a state whose samples lag further would take them all at once).
     pub fn fits(&self, state: &PreviewState, masses: usize, node_time: f64, step: f64) -> bool {
         let slack = step + self.tuning.sample_period + SAMPLE_TOLERANCE;
         let next = state.ground.next_sample(self.tuning.sample_period);

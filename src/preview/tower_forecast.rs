@@ -29,8 +29,7 @@ impl TowerKnowledge<'_> {
             let (d, v) = channel.forecast(self.model, t, ahead);
             (now + d - channel.forecast(self.model, t, 0.0).0, v)
         };
-        // A held input reaches the physics half an interval late on average (`hold_lag`): the
-        // forecast of what the beam will be given lags the ground's by as much.
+        // What the beam will be given: a held input lags the ground (`hold_lag`).
         let lagged = |tower: usize, ahead: f64| (ahead - self.inputs.hold_lag(tower)).max(0.0);
         let left = |ahead: f64| from(&self.estimate[0], left_now, lagged(0, ahead));
         let right = match self.inputs.lag() {
