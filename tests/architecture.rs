@@ -52,6 +52,7 @@ const FLOORS: &[&[&str]] = &[
         "parameter_ranges",
         "ground_motion",
         "preview::ride_program",
+        "splitmix64",
     ],
     // The parameters (Tables 1-3).
     &["parameters"],
