@@ -164,7 +164,7 @@ fn main() {
         elapsed.as_secs_f64() * 1e3
     );
     println!(
-        "peak jerk at t = {:.3} s, mass {}; preview {} s, jerk bound {} m/s^3, plan fallbacks {} mass-steps",
+        "peak jerk at t = {:.3} s, mass {}; preview {} s, jerk bound {} m/s^3, plans leaving the band {} mass-steps",
         jerk_at.0,
         jerk_at.1 + 1,
         p.control.preview_horizon,

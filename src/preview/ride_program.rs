@@ -539,6 +539,5 @@ mod tests {
             }
         }
         assert!(gradient < 1e-9 * cost.max(1.0), "{gradient} {cost}");
-        println!("{result:?} {plan:?}");
     }
 }
