@@ -112,36 +112,43 @@ fn noise_of_a_tenth_of_a_millimetre_on_the_samples_keeps_the_band_and_the_peak()
 }
 
 #[test]
-fn held_and_linear_samples_give_the_same_peak_within_three_percent() {
+fn the_section_6_5_rows_keep_their_peaks_held_and_linear_alike() {
     // The layer measures the samples, not the rates an importer sends with them; the physics
     // keeps the inputs as given, and a held sample reaches the beam half an interval behind the
     // ground on average, which the forecast follows (`TowerMotion::hold_lag`; without it held
     // inputs gave +5.1 / +4.0 % at 300 / 350 km/h). Measured (held against linear): TAP017 at
-    // 150 / 218 / 300 / 350 km/h 0.0 / -0.4 / -0.6 / -0.5 %, c = 500 m/s -0.7 %, the pulse
-    // ending 1 s before the entry +0.2 %, ending at the entry +2.1 %; from the entry -4.1 %
-    // (asserted within 5 %: the 3 % is not met there, held being the lower).
-    let with = |speed: f64, wave_speed: f64| {
+    // 150 / 218 / 250 / 300 / 350 km/h 0.0 / -0.4 / 0.0 / -0.6 / -0.5 %, c = 500 m/s -0.7 %,
+    // the pulse ending 1 s before the entry +0.2 %, ending at the entry +2.1 %, 0.5 s after the
+    // entry +0.7 %; from the entry -4.4 % (asserted within 5 %: the 3 % is not met
+    // there, held being the lower). Each peak is pinned within 1 % of the one BENCHMARKS.md
+    // section 8 and REPORT.md section 6.5 give (linear, held; m/s^2).
+    let with = |speed: f64, wave_speed: f64, pins: [f64; 2]| {
         let mut p = row(Parameters::mg1(), Ground::Tap017);
         (p.train.speed, p.ground.wave_speed) = (speed / 3.6, wave_speed);
-        (p, Ground::Tap017, 0.03)
+        (p, Ground::Tap017, 0.03, pins)
     };
-    let pulse = |shift: f64, tolerance: f64| {
-        (row(Parameters::mg1(), Ground::Pulse(shift)), Ground::Pulse(shift), tolerance)
+    let pulse = |shift: f64, tolerance: f64, pins: [f64; 2]| {
+        (row(Parameters::mg1(), Ground::Pulse(shift)), Ground::Pulse(shift), tolerance, pins)
     };
     let rows = [
-        with(150.0, 1000.0),
-        with(218.0, 1000.0),
-        with(300.0, 1000.0),
-        with(350.0, 1000.0),
-        with(218.0, 500.0),
-        pulse(-2.0, 0.03),
-        pulse(-1.0, 0.03),
-        pulse(0.0, 0.05),
+        with(150.0, 1000.0, [0.523, 0.523]),
+        with(218.0, 1000.0, [0.511, 0.509]),
+        with(250.0, 1000.0, [0.504, 0.504]),
+        with(300.0, 1000.0, [0.627, 0.623]),
+        with(350.0, 1000.0, [0.548, 0.545]),
+        with(218.0, 500.0, [1.881, 1.867]),
+        pulse(-2.0, 0.03, [0.458, 0.459]),
+        pulse(-1.0, 0.03, [0.584, 0.596]),
+        pulse(0.0, 0.05, [3.101, 2.964]),
+        pulse(0.5, 0.03, [3.327, 3.351]),
     ];
-    for (p, ground, tolerance) in rows {
+    for (p, ground, tolerance, pins) in rows {
         let (held, linear) = (peak_in_band(&run(&p, ground, HELD)), peak_in_band(&run(&p, ground, LINEAR)));
         println!("a_v,max {held:.4} m/s^2 held, {linear:.4} linear");
         assert!((held - linear).abs() <= tolerance * linear, "{held} {linear}");
+        for (peak, pin) in [linear, held].into_iter().zip(pins) {
+            assert!((peak - pin).abs() <= 0.01 * pin, "a_v,max {peak} against the documented {pin}");
+        }
     }
 }
 
