@@ -208,12 +208,6 @@ impl TowerMotion {
         self.lag
     }
 
-    /// The left tower's input `back` pieces before the current one (1: the last one before it)
-    /// as (start, input), while the history holds it (kept only with a lag).
-    pub fn earlier_left(&self, back: usize) -> Option<(f64, LinearInput)> {
-        self.history.len().checked_sub(back).map(|i| self.history[i])
-    }
-
     /// Left tower displacement d_x0(t) (m).
     pub fn left_at(&self, t: f64) -> f64 {
         self.left.at(t - self.start)

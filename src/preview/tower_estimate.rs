@@ -258,16 +258,6 @@ impl ChannelEstimate {
         // d'' = u'' along the mean: d' = v + u' - u'(0) and d = d(0) + (v - u'(0)) tau + u - u(0).
         (d + (v - rate) * tau + u_then - u, v + rate_then - rate)
     }
-
-    /// The state's conditional mean at the last sample.
-    pub fn mean(&self) -> Vector {
-        self.mean
-    }
-
-    /// The standard deviation of the displacement's estimate at the last sample (m).
-    pub fn displacement_spread(&self) -> f64 {
-        self.covariance[0][0].max(0.0).sqrt()
-    }
 }
 
 /// The estimates of the four tower inputs: horizontal and vertical, left and right (the right
