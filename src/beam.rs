@@ -230,8 +230,17 @@ impl SuspendedBeam {
 /// recurrence runs as four interleaved chains of step 4 theta, x_(n+4) = 2 cos(4 theta) x_n -
 /// x_(n-4), so that the four lanes are independent and the loop vectorises.
 pub(crate) fn mode_shapes(theta: f64, wavenumbers: &[f64], sines: &mut [f64], slopes: &mut [f64]) {
+    mode_shapes_of(libm::sincos(theta), wavenumbers, sines, slopes);
+}
+
+/// [`mode_shapes`] of the angle whose sine and cosine are `(s1, c1)`.
+pub(crate) fn mode_shapes_of(
+    (s1, c1): (f64, f64),
+    wavenumbers: &[f64],
+    sines: &mut [f64],
+    slopes: &mut [f64],
+) {
     let n = sines.len().min(slopes.len()).min(wavenumbers.len());
-    let (s1, c1) = libm::sincos(theta);
     let (mut s, mut c) = ([0.0, s1, 0.0, 0.0, 0.0], [1.0, c1, 0.0, 0.0, 0.0]);
     for m in 2..=4 {
         s[m] = 2.0 * c1 * s[m - 1] - s[m - 2];
@@ -430,6 +439,17 @@ impl NewmarkBeam {
     }
 }
 
+/// sin(n theta) for n = 1..N from `(sin theta, cos theta)` by the Chebyshev recurrence: the
+/// sines of [`mode_shapes`] without their slopes.
+pub(crate) fn sine_harmonics((s1, c1): (f64, f64), sines: &mut [f64]) {
+    let twice = 2.0 * c1;
+    let (mut previous, mut current) = (0.0, s1);
+    for s in sines.iter_mut() {
+        *s = current;
+        (previous, current) = (current, twice * current - previous);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     /// One mode in free vibration and under a ramp, against the closed-form solution.
@@ -481,12 +501,17 @@ mod tests {
     fn mode_shapes_are_sines_and_slopes() {
         for modes in [1, 3, 4, 7, 16, 257] {
             let wavenumbers: Vec<f64> = (1..=modes).map(|n| n as f64 * 0.1).collect();
-            let (mut s, mut c) = (vec![0.0; modes], vec![0.0; modes]);
+            let (mut s, mut c, mut harmonics) = (vec![0.0; modes], vec![0.0; modes], vec![0.0; modes]);
             for theta in [0.0, 0.3, 1.7, 3.1] {
                 super::mode_shapes(theta, &wavenumbers, &mut s, &mut c);
+                super::sine_harmonics(libm::sincos(theta), &mut harmonics);
                 for n in 0..modes {
                     let angle = (n + 1) as f64 * theta;
                     assert!((s[n] - angle.sin()).abs() < 1e-12 * (n + 1) as f64, "{modes} {theta} {n}");
+                    assert!(
+                        (harmonics[n] - angle.sin()).abs() < 1e-12 * (n + 1) as f64,
+                        "{modes} {theta} {n}"
+                    );
                     assert!(
                         (c[n] - wavenumbers[n] * angle.cos()).abs() < 1e-12 * (n + 1) as f64 * wavenumbers[n]
                     );

@@ -114,6 +114,13 @@ impl TowerMotion {
             && self.rest_since.iter().flatten().all(|t| t.is_finite())
     }
 
+    /// Whether every input the towers had over the lag window is zero, value and rate: the
+    /// current pieces and the left tower's earlier ones.
+    pub fn is_zero(&self) -> bool {
+        let zero = |input: &LinearInput| input.value == 0.0 && input.rate == 0.0;
+        zero(&self.left) && zero(&self.right) && self.history.iter().all(|(_, input)| zero(input))
+    }
+
     /// The current piece.
     pub fn piece(&self) -> InputPiece {
         InputPiece {

@@ -51,9 +51,10 @@ const FLOORS: &[&[&str]] = &[
         "newmark",
         "parameter_ranges",
         "ground_motion",
-        "preview::ride_program",
         "splitmix64",
     ],
+    // Algorithms on those: the ride program (its dot products).
+    &["preview::ride_program"],
     // The parameters (Tables 1-3).
     &["parameters"],
     // What the parameters make: the cable, the rail, the controller's contract.

@@ -104,8 +104,8 @@ fn under_a_steady_vertical_rise_of_the_towers_the_forecast_carries_the_line() {
         let state = sim.state();
         let model = GroundModel::of(&p.control.preview);
         let estimate = &state.preview.as_ref().expect("the layer's state").ground.vertical;
-        let knowledge = TowerKnowledge { inputs: &state.vertical, estimate, model: &model };
-        let line = |ahead: f64| if ahead > 0.0 { knowledge.motion_ahead(t, ahead) } else { state.support };
+        let knowledge = TowerKnowledge { inputs: &state.vertical, estimate, model: &model }.from(t);
+        let line = |ahead: f64| if ahead > 0.0 { knowledge.motion_ahead(ahead) } else { state.support };
         forecast
             .run(sim.beam(), (&state.q, &state.qd), &loads, p.train.speed, (|_| 0.0, line), |_| (0.0, 0.0));
         let now: Vec<f64> = (0..k).map(|j| guideway(&sim, j)).collect();

@@ -3,26 +3,26 @@
 //!
 //! The beam's modal equations (eq. (38)) with the cable's rank-one term, m q'' + c q' + K q = F,
 //! are decoupled once by the eigenvectors of K / m (the undamped natural modes; the damping
-//! c / m is the same for every mode, so it stays diagonal). Each natural mode is then advanced
-//! exactly over a knot under a force held at its value in the knot's middle: the masses' present
-//! loads at their positions then (they move at the train speed; what the controller will add
-//! is not known and is left out) and the support forcing of eq. (36) for the tower separation
-//! then. The separation ahead is what the tower inputs give (`tower_forecast::separation_forecast`):
-//! the left tower extrapolated to second order from its last input pieces (its acceleration
-//! fading, `tuning::ACCELERATION_MEMORY`), the right one, with wave passage, the left
-//! one's known past for the first L / c of the horizon. The cable's tension increment Delta T_s
-//! of the present separation is left out of the stiffness (its share of the tension is below
-//! 1e-3 for the paper's records). The guideway under a mass is u(x) - r(x) at its position at
-//! each knot.
+//! c / m is the same for every mode, so it stays diagonal). The cable couples only the sines
+//! its vector reaches (the odd ones); the others are natural modes as they are, so only that
+//! block is transformed (a quarter of the products of the whole matrix). Each natural mode is
+//! then advanced exactly over a knot under a force held at its value in the knot's middle: the
+//! masses' present loads at their positions then (they move at the train speed; what the
+//! controller will add is not known and is left out) and the support forcing of eq. (36) for
+//! the tower separation then, as `tower_forecast` gives it. A mass's mode shapes at the next
+//! half knot are those of its phase turned by one fixed angle: one sine and cosine per mass and
+//! plan instead of one per mass and half knot. The cable's tension increment Delta T_s of the
+//! present separation is left out of the stiffness (its share of the tension is below 1e-3 for
+//! the paper's records). The guideway under a mass is u(x) - r(x) at its position at each knot.
 //!
 //! What the forecast knows (the beam's modal state, the tower inputs, the train's loads and
 //! positions, the rail) is an idealisation: a vehicle would have to estimate it from
 //! measurements and a model of the bridge. docs/INTERPRETATION.md says so.
 
-use crate::beam::{mode_shapes, SupportMotion, SuspendedBeam};
+use crate::beam::{mode_shapes_of, sine_harmonics, SupportMotion, SuspendedBeam};
 use crate::dot_product::{dot, dot_pair};
 use crate::matrix_exponential::{exponential, Norm};
-use nalgebra::SymmetricEigen;
+use nalgebra::{DMatrix, SymmetricEigen};
 
 /// A mass as the forecast sees it: where it is now and the load it puts on the beam.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,6 +33,84 @@ pub struct MovingLoad {
     pub load: f64,
 }
 
+/// The natural modes of K / m in the sine basis: the sines the cable couples (`coupled`) mix
+/// by the eigenvectors of their block, the others (`decoupled`) are natural modes themselves.
+/// Natural mode m < C is the block's eigenvector m, mode C + d the sine `decoupled[d]`.
+#[derive(Clone, Debug)]
+struct NaturalModes {
+    coupled: Vec<usize>,
+    decoupled: Vec<usize>,
+    /// The block's eigenvectors by rows: row m natural mode m over the coupled sines (C x C).
+    to_modes: Vec<f64>,
+    /// Their transpose: row i the coupled sine i of every coupled natural mode.
+    to_sines: Vec<f64>,
+    /// Per natural mode, omega^2 (1/s^2).
+    squared_frequency: Vec<f64>,
+    /// The coupled sine coefficients of a projection.
+    gathered: Vec<f64>,
+}
+
+impl NaturalModes {
+    /// The natural modes of `beam`'s K / m.
+    fn of(beam: &SuspendedBeam) -> Self {
+        let coupling = beam.cable_coupling();
+        let (coupled, decoupled): (Vec<usize>, Vec<usize>) =
+            (0..beam.modes()).partition(|&i| coupling != 0.0 && beam.cable_vector[i] != 0.0);
+        let c = coupled.len();
+        let block = DMatrix::from_fn(c, c, |i, j| {
+            let (i, j) = (coupled[i], coupled[j]);
+            let diagonal = if i == j { beam.modal_stiffness(i, 0.0) } else { 0.0 };
+            (diagonal + coupling * beam.cable_vector[i] * beam.cable_vector[j]) / beam.mass_per_length
+        });
+        // nalgebra refuses the decomposition of an empty block (a beam without a cable).
+        let eigen = (c > 0).then(|| SymmetricEigen::new(block));
+        let (values, vectors) = match &eigen {
+            Some(eigen) => (eigen.eigenvalues.as_slice(), eigen.eigenvectors.clone()),
+            None => (&[][..], DMatrix::zeros(0, 0)),
+        };
+        let squared_frequency = values
+            .iter()
+            .copied()
+            .chain(decoupled.iter().map(|&i| beam.modal_stiffness(i, 0.0) / beam.mass_per_length))
+            .map(|w2| w2.max(0.0))
+            .collect();
+        NaturalModes {
+            // nalgebra stores by columns: the columns of V are the rows of V^T.
+            to_modes: vectors.as_slice().to_vec(),
+            to_sines: vectors.transpose().as_slice().to_vec(),
+            squared_frequency,
+            gathered: vec![0.0; c],
+            coupled,
+            decoupled,
+        }
+    }
+
+    /// The natural coordinates of the sine coefficients `sines` into `natural`.
+    fn project(&mut self, sines: &[f64], natural: &mut [f64]) {
+        let c = self.coupled.len();
+        for (g, &i) in self.gathered.iter_mut().zip(&self.coupled) {
+            *g = sines[i];
+        }
+        for (m, eta) in natural[..c].iter_mut().enumerate() {
+            *eta = dot(&self.to_modes[m * c..(m + 1) * c], &self.gathered);
+        }
+        for (eta, &i) in natural[c..].iter_mut().zip(&self.decoupled) {
+            *eta = sines[i];
+        }
+    }
+
+    /// The sine coefficients of the natural coordinates `natural` into `sines`.
+    fn expand(&self, natural: &[f64], sines: &mut [f64]) {
+        let c = self.coupled.len();
+        for (row, &i) in self.coupled.iter().enumerate() {
+            sines[i] = dot(&self.to_sines[row * c..(row + 1) * c], &natural[..c]);
+        }
+        for (eta, &i) in natural[c..].iter().zip(&self.decoupled) {
+            sines[i] = *eta;
+        }
+    }
+}
+
 /// The guideway ahead of every mass: heights at the knots and the rate at the last one.
 #[derive(Clone, Debug)]
 pub struct GuidewayForecast {
@@ -40,20 +118,20 @@ pub struct GuidewayForecast {
     knot: f64,
     /// Number of knots K.
     knots: usize,
-    /// Eigenvectors of K / m by rows: row i the sine coefficient i of every natural mode (V).
-    to_sines: Vec<f64>,
-    /// Their transpose: row m the sine coefficients of natural mode m (V^T).
-    to_modes: Vec<f64>,
+    modes: NaturalModes,
     /// Per natural mode, the exact step over a knot of (eta - eta_static, eta') (row-major 2x2).
     transition: Vec<[f64; 4]>,
-    /// Per natural mode, omega^2 (1/s^2).
-    squared_frequency: Vec<f64>,
     eta: Vec<f64>,
     eta_rate: Vec<f64>,
+    /// The natural modes' forces.
+    natural_force: Vec<f64>,
     force: Vec<f64>,
     q: Vec<f64>,
     sines: Vec<f64>,
     slopes: Vec<f64>,
+    /// Per mass, sin and cos of pi x / L at its position at the next half knot: the positions
+    /// advance by the same angle every half knot, so the phases turn by one rotation.
+    phases: Vec<(f64, f64)>,
     /// Sine coefficients of the vertical support line and of its rate (m, m/s).
     line: (Vec<f64>, Vec<f64>),
     /// Heights under mass k at knot j (m), index k K + j (knot j at t + (j + 1) dt).
@@ -66,26 +144,23 @@ impl GuidewayForecast {
     /// The forecast of `knots` knots of `knot` seconds for `beam` and `masses` masses.
     pub fn new(beam: &SuspendedBeam, knot: f64, knots: usize, masses: usize) -> Self {
         let n = beam.modes();
-        let eigen = SymmetricEigen::new(beam.stiffness_matrix() / beam.mass_per_length);
+        let modes = NaturalModes::of(beam);
         let damping = beam.damping / beam.mass_per_length;
         let transition =
-            eigen.eigenvalues.iter().map(|&w2| oscillator_step(w2.max(0.0), damping, knot)).collect();
-        // nalgebra stores by columns: the columns of V are the rows of V^T.
-        let to_modes = eigen.eigenvectors.as_slice().to_vec();
-        let to_sines = eigen.eigenvectors.transpose().as_slice().to_vec();
+            modes.squared_frequency.iter().map(|&w2| oscillator_step(w2, damping, knot)).collect();
         GuidewayForecast {
             knot,
             knots,
-            to_sines,
-            to_modes,
+            modes,
             transition,
-            squared_frequency: eigen.eigenvalues.iter().map(|w2| w2.max(0.0)).collect(),
             eta: vec![0.0; n],
             eta_rate: vec![0.0; n],
+            natural_force: vec![0.0; n],
             force: vec![0.0; n],
             q: vec![0.0; n],
             sines: vec![0.0; n],
             slopes: vec![0.0; n],
+            phases: vec![(0.0, 1.0); masses],
             line: (vec![0.0; n], vec![0.0; n]),
             heights: vec![0.0; masses * knots],
             final_rates: vec![0.0; masses],
@@ -127,12 +202,26 @@ impl GuidewayForecast {
         let moving = (0..=2 * self.knots).any(|i| !vertical(i as f64 * half).is_still());
         let line = |tau: f64| moving.then(|| vertical(tau));
         self.start(beam, (q, qd), line(0.0));
+        let theta = std::f64::consts::PI / beam.span;
+        for (phase, load) in self.phases.iter_mut().zip(masses) {
+            *phase = libm::sincos((load.position + speed * half) * theta);
+        }
+        let rotation = libm::sincos(speed * half * theta);
         for j in 0..self.knots {
             let middle = (j as f64 + 0.5) * self.knot;
             self.knot_forces(beam, masses, speed, (separation(middle), line(middle)), middle);
-            self.advance_knot(beam.modes());
+            self.turn(rotation);
+            self.advance_knot();
             let end = (j + 1) as f64 * self.knot;
             self.knot_heights(beam, (masses, speed), j, line(end), &rail);
+            self.turn(rotation);
+        }
+    }
+
+    /// Every mass's phase half a knot on: the angle sum of sine and cosine.
+    fn turn(&mut self, (sin, cos): (f64, f64)) {
+        for (s, c) in self.phases.iter_mut() {
+            (*s, *c) = (*s * cos + *c * sin, *c * cos - *s * sin);
         }
     }
 
@@ -151,10 +240,8 @@ impl GuidewayForecast {
                 (&self.q[..], &self.force[..])
             }
         };
-        for m in 0..n {
-            let mode = &self.to_modes[m * n..(m + 1) * n];
-            (self.eta[m], self.eta_rate[m]) = (dot(mode, q), dot(mode, qd));
-        }
+        self.modes.project(q, &mut self.eta);
+        self.modes.project(qd, &mut self.eta_rate);
     }
 
     /// The generalised forces of eq. (38) per unit mass in the knot's middle, `middle` seconds
@@ -169,16 +256,16 @@ impl GuidewayForecast {
         (separation, line): (f64, Option<SupportMotion>),
         middle: f64,
     ) {
-        let (scale, theta) = (2.0 / beam.span, std::f64::consts::PI / beam.span);
+        let scale = 2.0 / beam.span;
         let mass_per_length = beam.mass_per_length;
         let support = beam.support_forcing() * separation / mass_per_length;
         for (f, b) in self.force.iter_mut().zip(&beam.cable_vector) {
             *f = support * b;
         }
-        for load in masses {
+        for (load, &phase) in masses.iter().zip(&self.phases) {
             let x = load.position + speed * middle;
             if (0.0..=beam.span).contains(&x) {
-                mode_shapes(x * theta, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
+                sine_harmonics(phase, &mut self.sines);
                 let weight = scale * load.load / mass_per_length;
                 for (f, s) in self.force.iter_mut().zip(&self.sines) {
                     *f -= weight * s;
@@ -196,10 +283,11 @@ impl GuidewayForecast {
     }
 
     /// Each natural mode over a knot, exactly, about its static response g / omega^2.
-    fn advance_knot(&mut self, n: usize) {
-        for m in 0..n {
-            let g = dot(&self.to_modes[m * n..(m + 1) * n], &self.force);
-            let w2 = self.squared_frequency[m];
+    fn advance_knot(&mut self) {
+        self.modes.project(&self.force, &mut self.natural_force);
+        for m in 0..self.eta.len() {
+            let g = self.natural_force[m];
+            let w2 = self.modes.squared_frequency[m];
             let resting = if w2 > 0.0 { g / w2 } else { 0.0 };
             let [a, b, c, d] = self.transition[m];
             let (x, v) = (self.eta[m] - resting, self.eta_rate[m]);
@@ -220,16 +308,11 @@ impl GuidewayForecast {
         rail: &impl Fn(f64) -> (f64, f64),
     ) {
         let n = beam.modes();
-        let theta = std::f64::consts::PI / beam.span;
-        for i in 0..n {
-            self.q[i] = dot(&self.to_sines[i * n..(i + 1) * n], &self.eta);
-        }
+        self.modes.expand(&self.eta, &mut self.q);
         let last = j + 1 == self.knots;
         if last {
             // The modal velocities at the horizon, for the guideway rate there.
-            for i in 0..n {
-                self.force[i] = dot(&self.to_sines[i * n..(i + 1) * n], &self.eta_rate);
-            }
+            self.modes.expand(&self.eta_rate, &mut self.force);
         }
         if let Some(line) = line {
             beam.line_coefficients(&line, &mut self.line.0, &mut self.line.1);
@@ -239,17 +322,18 @@ impl GuidewayForecast {
             }
         }
         let end = (j + 1) as f64 * self.knot;
-        for (k, load) in masses.iter().enumerate() {
+        for (k, (load, &phase)) in masses.iter().zip(&self.phases).enumerate() {
             let x = load.position + speed * end;
             let (r, r_x) = rail(x);
             let (mut u, mut rate) = (0.0, 0.0);
             if (0.0..=beam.span).contains(&x) {
-                mode_shapes(x * theta, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
                 if last {
+                    mode_shapes_of(phase, &beam.wavenumbers, &mut self.sines, &mut self.slopes);
                     let (height, slope) = dot_pair(&self.sines, &self.slopes, &self.q);
                     u = height;
                     rate = dot(&self.sines, &self.force) + speed * slope;
                 } else {
+                    sine_harmonics(phase, &mut self.sines);
                     u = dot(&self.sines, &self.q);
                 }
             }
@@ -276,6 +360,34 @@ fn oscillator_step(w2: f64, damping: f64, h: f64) -> [f64; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_natural_modes_diagonalise_the_whole_stiffness() {
+        use crate::parameters::Parameters;
+        for parameters in [Parameters::mg1(), Parameters::tr06()] {
+            let beam = SuspendedBeam::new(&parameters.bridge);
+            let n = beam.modes();
+            let stiffness = beam.stiffness_matrix() / beam.mass_per_length;
+            let mut modes = NaturalModes::of(&beam);
+            let (mut unit, mut shape, mut back) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+            for m in 0..n {
+                unit.fill(0.0);
+                unit[m] = 1.0;
+                modes.expand(&unit, &mut shape);
+                let image = &stiffness * nalgebra::DVector::from_column_slice(&shape);
+                let scale = stiffness.amax();
+                for i in 0..n {
+                    let residual = image[i] - modes.squared_frequency[m] * shape[i];
+                    assert!(residual.abs() <= 1e-12 * scale, "mode {m} sine {i}: {residual:e}");
+                }
+                // The projection is the expansion's inverse.
+                modes.project(&shape, &mut back);
+                for (i, b) in back.iter().enumerate() {
+                    assert!((b - unit[i]).abs() < 1e-14, "mode {m}: {back:?}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn the_oscillator_step_is_the_closed_form() {

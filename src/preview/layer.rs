@@ -103,7 +103,7 @@ impl PreviewLayer {
             half_bands: vec![control.gap_band; knots],
             band: vec![(0.0, 0.0); knots],
             forecast: GuidewayForecast::new(beam, knot, knots, masses),
-            program: RideProgram::new(knot, knots, weights, masses),
+            program: RideProgram::new(knot, knots, weights),
             loads: vec![MovingLoad { position: 0.0, load: 0.0 }; masses],
             tuning,
         }
@@ -211,16 +211,18 @@ impl PreviewLayer {
         }
         let (t, profile, support) = (view.time, view.profile, view.support);
         let model = self.steps.model();
-        let horizontal = TowerKnowledge { inputs: view.ground, estimate: &view.estimate.horizontal, model };
-        let vertical = TowerKnowledge { inputs: view.vertical, estimate: &view.estimate.vertical, model };
+        let horizontal =
+            TowerKnowledge { inputs: view.ground, estimate: &view.estimate.horizontal, model }.from(t);
+        let vertical =
+            TowerKnowledge { inputs: view.vertical, estimate: &view.estimate.vertical, model }.from(t);
         self.forecast.run(
             view.beam,
             view.modal,
             &self.loads,
             view.speed,
             (
-                |ahead| horizontal.separation_ahead(t, ahead),
-                |ahead| if ahead > 0.0 { vertical.motion_ahead(t, ahead) } else { support },
+                |ahead| horizontal.separation_ahead(ahead),
+                |ahead| if ahead > 0.0 { vertical.motion_ahead(ahead) } else { support },
             ),
             |x| profile.at(x),
         );
@@ -271,7 +273,8 @@ impl PreviewLayer {
             half_band: control.gap_band,
             ride_frequency: 2.0 * std::f64::consts::PI * control.ride_frequency,
         };
-        let RidePlan { first_jerk, peak, band_excess, .. } = self.program.solve(k, &request, jerks);
+        shift_plan(jerks, self.tuning.sample_period / self.forecast.knot());
+        let RidePlan { first_jerk, peak, band_excess, .. } = self.program.solve(&request, jerks);
         Plan::Follow {
             jerk: held_jerk(first_jerk, control.max_jerk, self.tuning.jerk_leakage),
             backstop: peak.max(self.tuning.backstop_authority * view.limits.braking),
@@ -299,6 +302,18 @@ fn held_jerk(planned: f64, bound: f64, leakage: f64) -> f64 {
     let size = planned.abs();
     let taken = if size <= bound { size } else { bound + (size - (1.0 + leakage) * bound).max(0.0) };
     taken.copysign(planned)
+}
+
+/// The last plan's jerks, one per knot, as seen `shift` knots later: the start of the
+/// next program, which its minimiser does not depend on, nearer to it than the plan unmoved.
+fn shift_plan(jerks: &mut [f64], shift: f64) {
+    let last = jerks.len() - 1;
+    for i in 0..=last {
+        let at = i as f64 + shift;
+        let (whole, part) = (at.floor() as usize, at.fract());
+        let (here, next) = (jerks[whole.min(last)], jerks[(whole + 1).min(last)]);
+        jerks[i] = here + part * (next - here);
+    }
 }
 
 /// The rates at the horizon from which a mass can still stop, with `peak` inside what is left

@@ -25,9 +25,9 @@
 //! terms beyond a_max, beyond `control.maxJerk`, outside the band at each knot and outside the
 //! rates at the horizon from which the mass can still stop. The cost is strongly convex and piecewise quadratic: its minimiser is
 //! unique and Lipschitz in the forecast, so a change of the data by round-off moves the first
-//! move by round-off (no decision switches). Newton's method with a line search, warm-started
-//! from the last step's plan, ends where a full step keeps the active set: there the minimiser
-//! is exact up to rounding.
+//! move by round-off (no decision switches). Newton's method with an exact line search,
+//! warm-started from the last plan moved on by a sample, ends where a full step keeps the
+//! active set: there the minimiser is exact up to rounding.
 //!
 //! The band is shrunk ahead by the forecast's expected error: the unknown future of the ground
 //! makes the forecast drift like an unknown constant acceleration of the guideway, so the

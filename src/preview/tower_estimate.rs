@@ -193,6 +193,11 @@ impl ChannelEstimate {
         ChannelEstimate { time, mean: [0.0; 4], covariance, activity: 0.0, prior }
     }
 
+    /// Whether the estimate's mean is zero: its forecast is then zero at every time.
+    pub fn is_zero(&self) -> bool {
+        self.mean == [0.0; 4]
+    }
+
     /// Whether every number of the estimate is finite.
     pub fn is_finite(&self) -> bool {
         let numbers = |v: &Vector, m: &Matrix| v.iter().chain(m.iter().flatten()).all(|x| x.is_finite());
