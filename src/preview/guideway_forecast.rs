@@ -46,7 +46,7 @@ struct NaturalModes {
     to_sines: Vec<f64>,
     /// Per natural mode, omega^2 (1/s^2).
     squared_frequency: Vec<f64>,
-    /// The coupled sine coefficients of a projection.
+    /// The coupled sine coefficients of an expansion.
     gathered: Vec<f64>,
 }
 
@@ -88,22 +88,33 @@ impl NaturalModes {
     /// The natural coordinates of the sine coefficients `sines` into `natural`.
     fn project(&mut self, sines: &[f64], natural: &mut [f64]) {
         let c = self.coupled.len();
-        for (g, &i) in self.gathered.iter_mut().zip(&self.coupled) {
-            *g = sines[i];
+        // eta = V^T f as a sum of V's rows scaled by f: independent lanes, which vectorise.
+        let (coupled, rest) = natural.split_at_mut(c);
+        coupled.fill(0.0);
+        // (`max(1)`: chunks of none panic; without a cable there are no rows.)
+        for (&i, row) in self.coupled.iter().zip(self.to_sines.chunks_exact(c.max(1))) {
+            let f = sines[i];
+            for (eta, v) in coupled.iter_mut().zip(row) {
+                *eta += f * v;
+            }
         }
-        for (m, eta) in natural[..c].iter_mut().enumerate() {
-            *eta = dot(&self.to_modes[m * c..(m + 1) * c], &self.gathered);
-        }
-        for (eta, &i) in natural[c..].iter_mut().zip(&self.decoupled) {
+        for (eta, &i) in rest.iter_mut().zip(&self.decoupled) {
             *eta = sines[i];
         }
     }
 
     /// The sine coefficients of the natural coordinates `natural` into `sines`.
-    fn expand(&self, natural: &[f64], sines: &mut [f64]) {
+    fn expand(&mut self, natural: &[f64], sines: &mut [f64]) {
         let c = self.coupled.len();
-        for (row, &i) in self.coupled.iter().enumerate() {
-            sines[i] = dot(&self.to_sines[row * c..(row + 1) * c], &natural[..c]);
+        // q = V eta as a sum of V's columns scaled by eta, as `project`.
+        self.gathered.fill(0.0);
+        for (&eta, column) in natural[..c].iter().zip(self.to_modes.chunks_exact(c.max(1))) {
+            for (q, v) in self.gathered.iter_mut().zip(column) {
+                *q += eta * v;
+            }
+        }
+        for (&q, &i) in self.gathered.iter().zip(&self.coupled) {
+            sines[i] = q;
         }
         for (eta, &i) in natural[c..].iter().zip(&self.decoupled) {
             sines[i] = *eta;

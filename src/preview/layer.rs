@@ -150,20 +150,13 @@ impl PreviewLayer {
             if due > time + SAMPLE_TOLERANCE {
                 return;
             }
-            let ((left, _), (right, _)) = horizontal.motion_at(due);
-            let ((left_vertical, _), (right_vertical, _)) = vertical.motion_at(due);
-            let [left_estimate, right_estimate] = &mut estimate.horizontal;
-            let [left_vertical_estimate, right_vertical_estimate] = &mut estimate.vertical;
-            let channels = [
-                (left_estimate, left, true),
-                (right_estimate, right, !lagged),
-                (left_vertical_estimate, left_vertical, true),
-                (right_vertical_estimate, right_vertical, !lagged),
-            ];
-            for (channel, value, measured) in channels {
-                if measured {
-                    channel.measure(&mut self.steps, due, value);
-                }
+            let [left, right] = &mut estimate.horizontal;
+            let [left_vertical, right_vertical] = &mut estimate.vertical;
+            left.measure(&mut self.steps, due, horizontal.left_at(due));
+            left_vertical.measure(&mut self.steps, due, vertical.left_at(due));
+            if !lagged {
+                right.measure(&mut self.steps, due, horizontal.right_at(due));
+                right_vertical.measure(&mut self.steps, due, vertical.right_at(due));
             }
             estimate.samples += 1;
         }
@@ -310,7 +303,9 @@ fn shift_plan(jerks: &mut [f64], shift: f64) {
     let last = jerks.len() - 1;
     for i in 0..=last {
         let at = i as f64 + shift;
-        let (whole, part) = (at.floor() as usize, at.fract());
+        // libm's floor, not the platform's: the same bits on every platform.
+        let whole = libm::floor(at);
+        let (whole, part) = (whole as usize, at - whole);
         let (here, next) = (jerks[whole.min(last)], jerks[(whole + 1).min(last)]);
         jerks[i] = here + part * (next - here);
     }

@@ -349,21 +349,23 @@ impl RideProgram {
         }
     }
 
-    /// The cost, gradient and active set at `plan`: the gradient by the integrator's adjoint.
+    /// The gradient and the active set at `plan`, the gradient by the integrator's adjoint.
     fn evaluate(
         &mut self,
         r: &RideRequest<'_>,
-        weights: (PointWeights, IntervalWeights),
+        (point, interval): (PointWeights, IntervalWeights),
         plan: &[f64],
-    ) -> f64 {
+    ) {
         integrate(self.knot, r.start, plan, &mut self.iterate);
-        let cost = cost_at(&self.iterate, plan, r, weights, &mut self.active);
-        let (point, interval) = weights;
         let k = self.knots;
         let (path, band, plan) = (&self.iterate[..k], &r.band[..k], &plan[..k]);
         let (sensitivity, gradient) = (&mut self.sensitivity[..k], &mut self.gradient[..k]);
+        let (accelerations, rest) = self.active.split_at_mut(k);
+        let (jerks, rest) = rest.split_at_mut(k);
+        let (bands, rate_flag) = rest.split_at_mut(k);
         for i in 0..k {
             let [acceleration, jerk, height] = knot_excesses(path[i], plan[i], band[i], r);
+            (accelerations[i], jerks[i], bands[i]) = (acceleration != 0.0, jerk != 0.0, height != 0.0);
             sensitivity[i] = KnotEnd {
                 height: 2.0 * (point.height * (path[i].height - r.still) + interval.band * height),
                 rate: 2.0 * point.rate * path[i].rate,
@@ -373,7 +375,9 @@ impl RideProgram {
             gradient[i] = 2.0 * (point.jerk * plan[i] + interval.jerk * jerk);
         }
         let (lower, upper) = r.final_rates;
-        sensitivity[k - 1].rate += 2.0 * interval.final_rate * excess(path[k - 1].rate, lower, upper);
+        let rate = excess(path[k - 1].rate, lower, upper);
+        rate_flag[0] = rate != 0.0;
+        sensitivity[k - 1].rate += 2.0 * interval.final_rate * rate;
         // The adjoint of y' = y + v dt + a dt^2 / 2 + j dt^3 / 6, v' = v + a dt + j dt^2 / 2,
         // a' = a + j dt, backwards from the horizon.
         let dt = self.knot;
@@ -387,7 +391,6 @@ impl RideProgram {
             ly += own.height;
             *g += h3 * ly + h2 * lv + dt * la;
         }
-        cost
     }
 
     /// The cost's minimiser along the direction from `plan`, t > 0, and whether it is the full
@@ -577,37 +580,6 @@ fn knot_excesses(end: KnotEnd, jerk: f64, (lower, upper): (f64, f64), r: &RideRe
     [excess(end.acceleration, -a_max, a_max), excess(jerk, -j_max, j_max), excess(end.height, lower, upper)]
 }
 
-/// The cost of `jerks` along their trajectory `path`, and which interval terms lie outside
-/// their intervals (`active`, indexed as `RideProgram`'s).
-fn cost_at(
-    path: &[KnotEnd],
-    jerks: &[f64],
-    r: &RideRequest<'_>,
-    (point, interval): (PointWeights, IntervalWeights),
-    active: &mut [bool],
-) -> f64 {
-    let k = jerks.len();
-    let (path, band) = (&path[..k], &r.band[..k]);
-    let (accelerations, rest) = active.split_at_mut(k);
-    let (jerk_flags, rest) = rest.split_at_mut(k);
-    let (band_flags, rate_flag) = rest.split_at_mut(k);
-    let mut cost = 0.0;
-    for i in 0..k {
-        let (end, j) = (path[i], jerks[i]);
-        let (a, y, v) = (end.acceleration, end.height - r.still, end.rate);
-        cost += point.comfort * a * a + point.jerk * j * j + point.height * y * y + point.rate * v * v;
-        let [acceleration, jerk, height] = knot_excesses(end, j, band[i], r);
-        cost += interval.acceleration * acceleration * acceleration
-            + interval.jerk * jerk * jerk
-            + interval.band * height * height;
-        (accelerations[i], jerk_flags[i], band_flags[i]) = (acceleration != 0.0, jerk != 0.0, height != 0.0);
-    }
-    let (lower, upper) = r.final_rates;
-    let rate = excess(path[k - 1].rate, lower, upper);
-    rate_flag[0] = rate != 0.0;
-    cost + interval.final_rate * rate * rate
-}
-
 /// `weight` where `active`, else 0.
 fn active_weight(active: bool, weight: f64) -> f64 {
     if active {
@@ -678,6 +650,38 @@ fn excess(x: f64, lower: f64, upper: f64) -> f64 {
 mod tests {
     use super::*;
 
+    /// The program's cost of `jerks` along their trajectory `path` (the solver needs only its
+    /// gradient and slopes), and which interval terms lie outside their intervals (`active`).
+    fn cost_at(
+        path: &[KnotEnd],
+        jerks: &[f64],
+        r: &RideRequest<'_>,
+        (point, interval): (PointWeights, IntervalWeights),
+        active: &mut [bool],
+    ) -> f64 {
+        let k = jerks.len();
+        let (path, band) = (&path[..k], &r.band[..k]);
+        let (accelerations, rest) = active.split_at_mut(k);
+        let (jerk_flags, rest) = rest.split_at_mut(k);
+        let (band_flags, rate_flag) = rest.split_at_mut(k);
+        let mut cost = 0.0;
+        for i in 0..k {
+            let (end, j) = (path[i], jerks[i]);
+            let (a, y, v) = (end.acceleration, end.height - r.still, end.rate);
+            cost += point.comfort * a * a + point.jerk * j * j + point.height * y * y + point.rate * v * v;
+            let [acceleration, jerk, height] = knot_excesses(end, j, band[i], r);
+            cost += interval.acceleration * acceleration * acceleration
+                + interval.jerk * jerk * jerk
+                + interval.band * height * height;
+            (accelerations[i], jerk_flags[i], band_flags[i]) =
+                (acceleration != 0.0, jerk != 0.0, height != 0.0);
+        }
+        let (lower, upper) = r.final_rates;
+        let rate = excess(path[k - 1].rate, lower, upper);
+        rate_flag[0] = rate != 0.0;
+        cost + interval.final_rate * rate * rate
+    }
+
     const WEIGHTS: RideWeights =
         RideWeights { jerk: 0.01, excess_acceleration: 100.0, excess_jerk: 100.0, band: 1e6, rate: 32.0 };
 
@@ -710,14 +714,20 @@ mod tests {
         let result = program.solve(&r, &mut plan);
         let weights = (program.point_weights(r.ride_frequency), program.interval_weights(&r));
         assert!(result.iterations < MAX_ITERATIONS, "{result:?}");
-        let cost = program.evaluate(&r, weights, &plan);
+        let mut active = vec![false; 3 * k + 1];
+        let mut cost_of = |jerks: &[f64]| {
+            let mut path = vec![KnotEnd::default(); k];
+            integrate(dt, r.start, jerks, &mut path);
+            cost_at(&path, jerks, &r, weights, &mut active)
+        };
+        let cost = cost_of(&plan);
         let gradient = program.gradient.iter().map(|g| g.abs()).fold(0.0, f64::max);
         // Moving any jerk either way raises the cost.
         for i in 0..k {
             for delta in [1e-4, -1e-4] {
                 let mut moved = plan.clone();
                 moved[i] += delta;
-                assert!(program.evaluate(&r, weights, &moved) >= cost, "{i} {delta}");
+                assert!(cost_of(&moved) >= cost, "{i} {delta}");
             }
         }
         assert!(gradient < 1e-9 * cost.max(1.0), "{gradient} {cost}");

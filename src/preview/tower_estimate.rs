@@ -121,6 +121,44 @@ pub struct Discretisations {
     model: GroundModel,
     /// The cached ones, the oldest first.
     cache: Vec<Discretisation>,
+    /// The last prediction and update of a covariance (`predict`, `update`).
+    prediction: Option<Prediction>,
+    update: Option<Update>,
+}
+
+/// A covariance predicted over a step: its inputs and results.
+#[derive(Clone, Copy, Debug)]
+struct Prediction {
+    /// The time since the last sample (s) and the covariance then.
+    step: f64,
+    from: Matrix,
+    /// exp(A h), the covariance predicted and the weight the activity keeps, e^(-h / memory).
+    transition: Matrix,
+    covariance: Matrix,
+    forgetting: f64,
+}
+
+/// A covariance updated by a sample: the prior, the gain and the posterior.
+#[derive(Clone, Copy, Debug)]
+struct Update {
+    prior: Matrix,
+    gain: Vector,
+    posterior: Matrix,
+}
+
+/// `step` rounded to `STEP_RESOLUTION` (s).
+fn rounded(step: f64) -> f64 {
+    libm::round(step / STEP_RESOLUTION) * STEP_RESOLUTION
+}
+
+/// Whether every entry of `next` is within rounding (1e-12 of itself) of `previous`'s.
+fn converged(next: &Matrix, previous: &Matrix) -> bool {
+    next.iter().flatten().zip(previous.iter().flatten()).all(|(a, b)| (a - b).abs() <= 1e-12 * b.abs())
+}
+
+/// Whether two matrices are the same bits.
+fn same(a: &Matrix, b: &Matrix) -> bool {
+    a.as_flattened().iter().zip(b.as_flattened()).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 /// Discretisations kept at most.
@@ -129,7 +167,7 @@ const CACHED_STEPS: usize = 4;
 impl Discretisations {
     /// An empty cache for `model`.
     pub fn new(model: GroundModel) -> Self {
-        Discretisations { model, cache: Vec::with_capacity(CACHED_STEPS) }
+        Discretisations { model, cache: Vec::with_capacity(CACHED_STEPS), prediction: None, update: None }
     }
 
     /// The model.
@@ -139,7 +177,7 @@ impl Discretisations {
 
     /// The model over a step of `step` seconds, from the cache if it holds its rounded step.
     pub fn of(&mut self, step: f64) -> Discretisation {
-        let rounded = libm::round(step / STEP_RESOLUTION) * STEP_RESOLUTION;
+        let rounded = rounded(step);
         if let Some(&cached) = self.cache.iter().find(|d| d.step == rounded) {
             return cached;
         }
@@ -149,6 +187,44 @@ impl Discretisations {
         let d = self.model.discretise(rounded);
         self.cache.push(d);
         d
+    }
+
+    /// The prediction over `step` seconds of a state of covariance `from`: exp(A h), the
+    /// predicted covariance and e^(-h / memory). A pure function of its inputs, kept for the
+    /// next call: every channel sampled at the same times has the same covariances, and a
+    /// steady filter repeats them to the bit.
+    fn predict(&mut self, step: f64, from: &Matrix) -> (Matrix, Matrix, f64) {
+        let step = rounded(step);
+        if let Some(p) = self.prediction.as_ref().filter(|p| p.step == step && same(&p.from, from)) {
+            return (p.transition, p.covariance, p.forgetting);
+        }
+        let forgetting = libm::exp(-step / self.model.memory);
+        let d = self.of(step);
+        let mut covariance = product(&product(&d.transition, from), &transpose(&d.transition));
+        for (row, noise) in covariance.iter_mut().zip(&d.process) {
+            for (c, q) in row.iter_mut().zip(noise) {
+                *c += q;
+            }
+        }
+        symmetrise(&mut covariance);
+        let transition = d.transition;
+        self.prediction = Some(Prediction { step, from: *from, transition, covariance, forgetting });
+        (transition, covariance, forgetting)
+    }
+
+    /// The update of the covariance `prior` by a displacement's sample: the gain
+    /// k = P e1 / (P_11 + sigma^2) and the posterior covariance; kept as `predict`'s.
+    fn update(&mut self, prior: &Matrix) -> (Vector, Matrix) {
+        if let Some(u) = self.update.as_ref().filter(|u| same(&u.prior, prior)) {
+            return (u.gain, u.posterior);
+        }
+        let innovation_variance = prior[0][0] + self.model.noise * self.model.noise;
+        let gain = prior.map(|row| row[0] / innovation_variance);
+        let mut posterior =
+            std::array::from_fn(|i| std::array::from_fn(|j| prior[i][j] - gain[i] * prior[0][j]));
+        symmetrise(&mut posterior);
+        self.update = Some(Update { prior: *prior, gain, posterior });
+        (gain, posterior)
     }
 }
 
@@ -211,31 +287,26 @@ impl ChannelEstimate {
     /// time since the last sample, then the update, and the activity weighs in the estimated
     /// acceleration.
     pub fn measure(&mut self, steps: &mut Discretisations, time: f64, value: f64) {
-        if time > self.time {
-            let forgetting = libm::exp(-(time - self.time) / steps.model().memory);
-            let d = steps.of(time - self.time);
-            let mean = apply(&d.transition, &self.mean);
-            let mut covariance =
-                product(&product(&d.transition, &self.covariance), &transpose(&d.transition));
-            for (row, noise) in covariance.iter_mut().zip(&d.process) {
-                for (c, q) in row.iter_mut().zip(noise) {
-                    *c += q;
-                }
-            }
-            symmetrise(&mut covariance);
+        let before = self.covariance;
+        let advanced = time > self.time;
+        if advanced {
+            let (transition, covariance, forgetting) = steps.predict(time - self.time, &self.covariance);
+            let mean = apply(&transition, &self.mean);
             self.time = time;
             self.prior = Prior { mean, covariance, activity: self.activity, forgetting };
         }
         let Prior { mean, covariance, activity, forgetting } = self.prior;
-        let model = steps.model();
-        // The update with the displacement's sample: gain k = P e1 / (P_11 + sigma^2).
-        let innovation_variance = covariance[0][0] + model.noise * model.noise;
-        let gain = covariance.map(|row| row[0] / innovation_variance);
+        let (gain, mut posterior) = steps.update(&covariance);
+        // The covariance does not depend on the samples, only on the steps: over equal steps it
+        // converges, and in floating point then cycles in its last bits. Once a step maps it
+        // onto itself within rounding it is kept as it is, so that the next equal step finds
+        // its prediction and update already made (`predict`, `update`).
+        if advanced && converged(&posterior, &before) {
+            posterior = before;
+        }
         let innovation = value - mean[0];
         self.mean = std::array::from_fn(|i| mean[i] + gain[i] * innovation);
-        self.covariance =
-            std::array::from_fn(|i| std::array::from_fn(|j| covariance[i][j] - gain[i] * covariance[0][j]));
-        symmetrise(&mut self.covariance);
+        self.covariance = posterior;
         let velocity = self.mean[1];
         self.activity = forgetting * activity + (1.0 - forgetting) * velocity * velocity;
     }
@@ -339,6 +410,46 @@ mod tests {
             estimate.measure(&mut steps, t, value);
         }
         estimate
+    }
+
+    /// The kept covariance leaves the estimate where the textbook filter puts it, to rounding,
+    /// and is kept: 8 000 samples of a noisy signal, every prediction and update made afresh.
+    #[test]
+    fn the_kept_covariance_is_the_filters_to_rounding() {
+        let mut random = crate::splitmix64::SplitMix64::new(3);
+        let samples: Vec<(f64, f64)> = (1..=8000)
+            .map(|k| {
+                let t = k as f64 * 0.005;
+                (t, 0.01 * libm::sin(7.0 * t) + 1e-4 * random.next_normal())
+            })
+            .collect();
+        let (mut estimate, mut steps) = (ChannelEstimate::at_rest(&MODEL, 0.0), Discretisations::new(MODEL));
+        let (mut mean, mut covariance) = (estimate.mean, estimate.covariance);
+        let d = MODEL.discretise(0.005);
+        let (mut kept, mut worst) = (0, 0.0f64);
+        for &(t, value) in &samples {
+            let before = estimate.covariance;
+            estimate.measure(&mut steps, t, value);
+            kept += usize::from(same(&estimate.covariance, &before));
+            mean = apply(&d.transition, &mean);
+            covariance = product(&product(&d.transition, &covariance), &transpose(&d.transition));
+            for (row, noise) in covariance.iter_mut().zip(&d.process) {
+                for (c, q) in row.iter_mut().zip(noise) {
+                    *c += q;
+                }
+            }
+            let gain = covariance.map(|row| row[0] / (covariance[0][0] + MODEL.noise * MODEL.noise));
+            let innovation = value - mean[0];
+            mean = std::array::from_fn(|i| mean[i] + gain[i] * innovation);
+            covariance = std::array::from_fn(|i| {
+                std::array::from_fn(|j| covariance[i][j] - gain[i] * covariance[0][j])
+            });
+            for (a, b) in estimate.mean.iter().zip(&mean) {
+                worst = worst.max((a - b).abs() / b.abs().max(1e-3 * mean[0].abs()));
+            }
+        }
+        // The velocity and the soil filter's states are differences of samples: rounding grows.
+        assert!(worst <= 1e-10 && kept > 4000, "worst {worst:e}, kept {kept} times");
     }
 
     /// The forecast is the transition of the mean: the closed form equals exp(A h) x.

@@ -199,8 +199,8 @@ pub struct DynamicState {
     /// bounds kept it, and the backstop held the band alone), summed over the masses.
     pub preview_fallbacks: u64,
     /// The predictive layer's estimate of the towers' motion and its last plans (None without
-    /// the layer).
-    pub preview: Option<PreviewState>,
+    /// the layer); boxed, as the step takes it out and puts it back.
+    pub preview: Option<Box<PreviewState>>,
 }
 
 impl DynamicState {
@@ -262,8 +262,9 @@ pub struct Simulation {
     reporting: Reporting,
     /// The exact step of the beam's modes, or None for Newmark's rule.
     exact: Option<ExactModes>,
-    /// The predictive constraint layer, when the rule base is on with a preview horizon.
-    preview: Option<PreviewLayer>,
+    /// The predictive constraint layer, when the rule base is on with a preview horizon;
+    /// boxed, as the step takes it out and puts it back.
+    preview: Option<Box<PreviewLayer>>,
 }
 
 impl Simulation {
@@ -322,8 +323,8 @@ impl Simulation {
         let control = &sim.parameters.control;
         if control.constraints && control.preview_horizon > 0.0 {
             let layer = PreviewLayer::new(&sim.beam, k, control);
-            sim.state.preview = Some(layer.state_at_rest(start, k));
-            sim.preview = Some(layer);
+            sim.state.preview = Some(Box::new(layer.state_at_rest(start, k)));
+            sim.preview = Some(Box::new(layer));
         }
         sim.place_masses(start);
         for i in 0..k {
