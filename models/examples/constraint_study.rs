@@ -10,7 +10,8 @@
 //! the gap range, the peak jerk (largest |a(t + dt) - a(t)| / dt of any mass on the grid in the
 //! crossing window) and the exceedances;
 //! `guideway=FILE` writes the guideway height under each mass, z_k = y_k - (h_k - h0), at every
-//! grid node of the crossing window (the input of `maglev_tools.lp_bound`). `noise=S` adds white
+//! grid node of the crossing window (the input of `maglev_tools.lp_bound`), from
+//! `guideway_lead=S` seconds before it (a bound with a lead needs the samples before the entry). `noise=S` adds white
 //! noise of standard deviation S (m) to every sample of the tower input (seed `seed=N`; with
 //! linear inputs the rate is the chord to the next noisy sample, as an importer that sends
 //! derivatives of a sampled signal gives it). Each value of the predictive layer's tuning is set
@@ -89,6 +90,9 @@ fn main() {
     };
     let (window_start, window_end) = p.crossing_window();
     let comm = num("comm", "0.005");
+    // The guideway file begins this long before the crossing window: a bound with a lead needs
+    // the samples before the first mass's entry.
+    let record_from = window_start - num("guideway_lead", "0");
     let mut sim = Simulation::new(p.clone()).expect("valid parameters");
     let k = sim.mass_count();
     let mut previous = vec![0.0; k];
@@ -136,7 +140,7 @@ fn main() {
             *last = m.acceleration;
             z.push(m.displacement - (m.gap - p.vehicle.nominal_gap));
         }
-        if inside {
+        if now >= record_from && now <= window_end {
             rows.push((now, z));
         }
     }

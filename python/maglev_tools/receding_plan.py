@@ -11,10 +11,12 @@ as in the LP bound. It is a reference, not a bound: a controller with the same p
 another objective can do better or worse, but it knows the guideway exactly (the layer forecasts
 it) and moves every sample (the layer plans on 16 knots). scipy's HiGHS; two LPs per sample.
 
-`python python/maglev_tools/receding_plan.py guideway.csv 0.02 0.4 [band_margin]` reads the CSV
-of `constraint_study ... rules=0 guideway=FILE` and prints each mass's peak and the train's.
+`python python/maglev_tools/receding_plan.py guideway.csv 0.02 0.4 [band_margin] [--lead SECONDS]`
+reads the CSV of `constraint_study ... rules=0 guideway=FILE` and prints each mass's peak and the
+train's; `--lead` lets each mass move that long before its entry, as `lp_bound.py --lead`.
 """
 
+import argparse
 import os
 import sys
 
@@ -85,18 +87,24 @@ def receding_plan(z, dt, band, horizon, floor=0.0, rest=None):
 
 
 def main(argv=None):
-    argv = sys.argv[1:] if argv is None else argv
-    path, band, horizon = argv[0], float(argv[1]), float(argv[2])
-    margin = float(argv[3]) if len(argv) > 3 else 0.0
-    t, columns = read_guideway_csv(path)
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("csv", help="guideway CSV of constraint_study (time, z_1..z_K)")
+    p.add_argument("band", type=float, help="half-width dh of the gap band (m)")
+    p.add_argument("horizon", type=float, help="the preview H (s)")
+    p.add_argument("margin", type=float, nargs="?", default=0.0, help="the band's margin, a fraction of dh")
+    p.add_argument("--lead", type=float, default=0.0, metavar="SECONDS",
+                   help="how long before its entry the mass may move (as lp_bound's --lead)")
+    args = p.parse_args(argv)
+    t, columns = read_guideway_csv(args.csv)
     dt = float(np.median(np.diff(t)))
     peaks = []
     for k, z in enumerate(columns, 1):
-        peak, _, _ = receding_plan(z, dt, band * (1.0 - margin), horizon)
+        rest = at_rest_until_entry(z, dt=dt, lead=args.lead)
+        peak, _, _ = receding_plan(z, dt, args.band * (1.0 - args.margin), args.horizon, rest=rest)
         peaks.append(peak)
         print(f"mass {k}: {peak:.4f} m/s^2")
-    print(f"receding plan (dh = {band} m less {100 * margin:.0f} %, preview {horizon} s, dt = {dt} s): "
-          f"{max(peaks):.4f} m/s^2")
+    print(f"receding plan (dh = {args.band} m less {100 * args.margin:.0f} %, preview {args.horizon} s, "
+          f"lead {args.lead} s, dt = {dt} s): {max(peaks):.4f} m/s^2")
     return max(peaks)
 
 

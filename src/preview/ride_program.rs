@@ -233,10 +233,12 @@ impl RideProgram {
             for (p, d) in plan.iter_mut().zip(&self.direction) {
                 *p += t * d;
             }
-            self.evaluate(request, weights, plan);
             if exact {
+                // The minimiser: its trajectory is all that is left to read.
+                integrate(self.knot, request.start, plan, &mut self.iterate);
                 break;
             }
+            self.evaluate(request, weights, plan);
         }
         let peak = self.iterate.iter().fold(request.start[2].abs(), |p, end| p.max(end.acceleration.abs()));
         let band_excess = self
@@ -721,6 +723,7 @@ mod tests {
             cost_at(&path, jerks, &r, weights, &mut active)
         };
         let cost = cost_of(&plan);
+        program.evaluate(&r, weights, &plan);
         let gradient = program.gradient.iter().map(|g| g.abs()).fold(0.0, f64::max);
         // Moving any jerk either way raises the cost.
         for i in 0..k {

@@ -44,3 +44,19 @@ def test_a_shorter_preview_keeps_the_band_at_a_higher_peak():
         assert peak >= bound * (1 - 1e-9), (horizon, peak, bound)
         peaks.append(peak)
     assert peaks[0] > 2.0 * bound  # a short preview brakes late (0.1 s: 2.3 times)
+
+
+def test_the_command_lets_the_mass_move_a_lead_before_its_entry(tmp_path):
+    # With the whole record in view the plan is the LP bound of the same lead (`--lead`), which
+    # the freedom before the entry lowers.
+    from maglev_tools.lp_bound import crossing_bound
+    from maglev_tools.receding_plan import main
+
+    t, z = ramp(rest=60)
+    path = tmp_path / "guideway.csv"
+    path.write_text("time,z1\n" + "".join(f"{ti:.6f},{zi:.9e}\n" for ti, zi in zip(t, z)))
+    horizon = str(len(z) * DT)
+    at_rest, led = (main([str(path), "0.01", horizon] + extra) for extra in ([], ["--lead", "0.3"]))
+    assert abs(at_rest - crossing_bound([z], DT, 0.01)[0]) <= 1e-6 * at_rest
+    assert abs(led - crossing_bound([z], DT, 0.01, lead=0.3)[0]) <= 1e-6 * led
+    assert led < 0.8 * at_rest, (led, at_rest)
