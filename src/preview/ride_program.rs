@@ -18,9 +18,10 @@
 //! exact up to rounding. Nothing is allocated per solve.
 //!
 //! The Newton system is the Hessian B of the terms of one point (fixed by the knot, the weights
-//! and omega, so factored once) plus one rank-one term per interval term outside its interval:
-//! it is solved on B's factor by the Woodbury identity, a system of the active set's size,
-//! while that set has at most K terms, and by a Cholesky factor of the whole Hessian beyond.
+//! and omega, so inverted once, with B^-1 r kept for every interval term's row r) plus one
+//! rank-one term per interval term outside its interval: it is solved by the Woodbury identity,
+//! a system of the active set's size, while that set has at most K terms, and by a Cholesky
+//! factor of the whole Hessian beyond.
 
 use crate::dot_product::dot;
 
