@@ -172,7 +172,8 @@ pub struct PreviewTuning {
     pub ground_damping: f64,
     /// The intensity S0 of the ground model's bedrock white noise ((m/s^2)^2 s/rad): with the
     /// input noise, how fast the estimate follows the samples (the section 6.5 rows and their
-    /// noisy variants, 0.02-20 swept).
+    /// noisy variants, 0.02-20 swept; 0.001-0.2 over four draws of the noise in BENCHMARKS.md
+    /// section 8: none serves both the noisy and the noiseless rows).
     pub ground_intensity: f64,
     /// The period of the estimator's samples of the tower inputs (s), on its own grid from the
     /// start: the value of the importer's input pieces there, whatever the communication and
