@@ -88,16 +88,12 @@ impl NaturalModes {
     /// The natural coordinates of the sine coefficients `sines` into `natural`.
     fn project(&mut self, sines: &[f64], natural: &mut [f64]) {
         let c = self.coupled.len();
-        // eta = V^T f as a sum of V's rows scaled by f: independent lanes, which vectorise.
-        let (coupled, rest) = natural.split_at_mut(c);
-        coupled.fill(0.0);
-        // (`max(1)`: chunks of none panic; without a cable there are no rows.)
-        for (&i, row) in self.coupled.iter().zip(self.to_sines.chunks_exact(c.max(1))) {
-            let f = sines[i];
-            for (eta, v) in coupled.iter_mut().zip(row) {
-                *eta += f * v;
-            }
+        for (f, &i) in self.gathered.iter_mut().zip(&self.coupled) {
+            *f = sines[i];
         }
+        // eta = V^T f: the sum of V's rows scaled by f.
+        let (coupled, rest) = natural.split_at_mut(c);
+        sum_of_rows(&self.gathered, &self.to_sines, coupled);
         for (eta, &i) in rest.iter_mut().zip(&self.decoupled) {
             *eta = sines[i];
         }
@@ -106,13 +102,8 @@ impl NaturalModes {
     /// The sine coefficients of the natural coordinates `natural` into `sines`.
     fn expand(&mut self, natural: &[f64], sines: &mut [f64]) {
         let c = self.coupled.len();
-        // q = V eta as a sum of V's columns scaled by eta, as `project`.
-        self.gathered.fill(0.0);
-        for (&eta, column) in natural[..c].iter().zip(self.to_modes.chunks_exact(c.max(1))) {
-            for (q, v) in self.gathered.iter_mut().zip(column) {
-                *q += eta * v;
-            }
-        }
+        // q = V eta: the sum of V's columns scaled by eta.
+        sum_of_rows(&natural[..c], &self.to_modes, &mut self.gathered);
         for (&q, &i) in self.gathered.iter().zip(&self.coupled) {
             sines[i] = q;
         }
@@ -358,6 +349,27 @@ impl GuidewayForecast {
                 self.final_rates[k] = rate - speed * r_x;
             }
         }
+    }
+}
+
+/// sum_i scales[i] rows[i] into `out`, the rows of `out`'s length stored one after another:
+/// four lanes at a time held in registers over all the rows (independent lanes, which
+/// vectorise), each lane summed in the rows' order.
+fn sum_of_rows(scales: &[f64], rows: &[f64], out: &mut [f64]) {
+    let width = out.len();
+    let blocks = width / 4 * 4;
+    for start in (0..blocks).step_by(4) {
+        let mut lanes = [0.0; 4];
+        for (&scale, row) in scales.iter().zip(rows.chunks_exact(width)) {
+            let row = &row[start..start + 4];
+            for (lane, v) in lanes.iter_mut().zip(row) {
+                *lane += scale * v;
+            }
+        }
+        out[start..start + 4].copy_from_slice(&lanes);
+    }
+    for (m, o) in out.iter_mut().enumerate().skip(blocks) {
+        *o = scales.iter().zip(rows.chunks_exact(width)).fold(0.0, |sum, (&scale, row)| sum + scale * row[m]);
     }
 }
 
