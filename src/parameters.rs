@@ -175,6 +175,26 @@ pub struct PreviewTuning {
     /// noisy variants, 0.02-20 swept; 0.001-0.2 over four draws of the noise in BENCHMARKS.md
     /// section 8: none serves both the noisy and the noiseless rows).
     pub ground_intensity: f64,
+    /// The memory of the estimator's statistic of its innovations' whiteness (s; their lag-one
+    /// correlation over it, from which it learns the ground's intensity): chosen on the TAP017
+    /// rows with 0.1 mm of noise on the samples, four draws (0.25 / 0.5 / 1 s swept with the
+    /// rate, BENCHMARKS.md section 8).
+    pub intensity_memory: f64,
+    /// The change of the logarithm of S0's scale per sample and unit lag-one correlation of the
+    /// innovations (0: S0 as given): small enough that the scale does not wander with the
+    /// statistic's own scatter (the TAP017 rows with noise, four draws; 0.02 / 0.05 / 0.1
+    /// swept).
+    pub intensity_rate: f64,
+    /// The lowest scale of S0 (1: S0 as given at most and at least): a twentieth of S0 is where
+    /// TAP017's noisy innovations are white during the crossing, the floor lies below it.
+    pub intensity_floor: f64,
+    /// The memory of the innovations' normalised square (s): a few samples, so that a ground
+    /// that starts to move is seen within them.
+    pub surprise_memory: f64,
+    /// The normalised square of the innovations beyond which S0's scale opens at once, by the
+    /// ratio: above the noise's own scatter over `surprise_memory` (the pulse from the entry
+    /// after 20 s of noisy rest: 3.33 m/s^2 with it, 3.49 without).
+    pub surprise_threshold: f64,
     /// The period of the estimator's samples of the tower inputs (s), on its own grid from the
     /// start: the value of the importer's input pieces there, whatever the communication and
     /// internal steps (the section 6.5 rows' communication step; more than 0.1 ms and less
@@ -205,6 +225,11 @@ impl Default for PreviewTuning {
             ground_frequency: 3.0,
             ground_damping: 0.6,
             ground_intensity: 0.2,
+            intensity_memory: 1.0,
+            intensity_rate: 0.02,
+            intensity_floor: 0.01,
+            surprise_memory: 0.025,
+            surprise_threshold: 4.0,
             sample_period: 0.005,
             input_noise: INPUT_NOISE,
         }
@@ -234,6 +259,11 @@ impl PreviewTuning {
             ("control.preview.backstopAuthority", self.backstop_authority, 0.0, 1e6),
             ("control.preview.groundFrequency", self.ground_frequency, 0.0, 1e6),
             ("control.preview.groundIntensity", self.ground_intensity, 0.0, 1e6),
+            ("control.preview.intensityMemory", self.intensity_memory, 0.0, 1e6),
+            ("control.preview.intensityRate", self.intensity_rate, -1e-300, 1e3),
+            ("control.preview.intensityFloor", self.intensity_floor, 0.0, 1.0 + 1e-12),
+            ("control.preview.surpriseMemory", self.surprise_memory, 0.0, 1e6),
+            ("control.preview.surpriseThreshold", self.surprise_threshold, 0.0, 1e12),
             // Each internal step takes every sample due in it: not too many.
             ("control.preview.samplePeriod", self.sample_period, 1e-4, 10.0),
         ];

@@ -20,7 +20,8 @@
 //! excess_jerk_weight=100 jerk_leakage=0.25 band_weight=1e6 rate_weight=32
 //! rest_fade=0.1 moving_velocity=0.05
 //! backstop_authority=5 ground_frequency=3 ground_damping=0.6 ground_intensity=0.2
-//! sample_period=0.005 input_noise=1e-4`.
+//! intensity_memory=1 intensity_rate=0.02 intensity_floor=0.01 surprise_memory=0.025
+//! surprise_threshold=4 sample_period=0.005 input_noise=1e-4`.
 use maglev_bridge::splitmix64::SplitMix64;
 use maglev_bridge::{LinearInput, Parameters, Simulation};
 use maglev_models::records::read_peer;
@@ -204,7 +205,7 @@ fn set_tuning(
     if let Some(knots) = value("knots") {
         tuning.knots = knots as usize;
     }
-    let fields: [(&str, &mut f64); 17] = [
+    let fields: [(&str, &mut f64); 22] = [
         ("forecast_drift", &mut tuning.forecast_drift),
         ("min_margin", &mut tuning.min_margin),
         ("max_margin", &mut tuning.max_margin),
@@ -220,6 +221,11 @@ fn set_tuning(
         ("ground_frequency", &mut tuning.ground_frequency),
         ("ground_damping", &mut tuning.ground_damping),
         ("ground_intensity", &mut tuning.ground_intensity),
+        ("intensity_memory", &mut tuning.intensity_memory),
+        ("intensity_rate", &mut tuning.intensity_rate),
+        ("intensity_floor", &mut tuning.intensity_floor),
+        ("surprise_memory", &mut tuning.surprise_memory),
+        ("surprise_threshold", &mut tuning.surprise_threshold),
         ("sample_period", &mut tuning.sample_period),
         ("input_noise", &mut tuning.input_noise),
     ];

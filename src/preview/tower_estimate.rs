@@ -14,6 +14,19 @@
 //! displacement goes on at the velocity the estimate gives it. Between samples nothing is
 //! differentiated: noise on the samples is weighed against the ground model instead of being
 //! amplified by differences.
+//!
+//! The ground's intensity is learnt from the samples (`IntensityLearning`): S0 is the most the
+//! layer assumes, and each channel scales it by what its innovations say. Innovations of the
+//! right model are white; a model louder than the ground chases the noise, and its innovations
+//! alternate (their lag-one correlation is negative); a quieter one lags the ground, and they
+//! correlate. So at every sample the scale's logarithm moves by `rate` times the recent lag-one
+//! correlation, within [`floor`, 1], weighed down where the innovations are far below the noise
+//! assumed (by their recent power over their predicted variance, where that is below 1); and
+//! where they grow beyond what the prediction allows for (their recent normalised square above
+//! `surprise_threshold`: the ground starts to move) the scale opens at once. Noiseless samples
+//! correlate (0.99 on TAP017) and keep S0 as given; 0.1 mm of noise on TAP017's samples brings
+//! it down to where their innovations are white, a twentieth of S0 during the crossing. The
+//! scale is a continuous function of the samples, and the estimate stays one of them.
 
 use crate::matrix_exponential::{exponential, Norm};
 use crate::parameters::PreviewTuning;
@@ -46,6 +59,23 @@ pub struct GroundModel {
     pub noise: f64,
     /// How long the estimate remembers the ground's recent acceleration (s).
     pub memory: f64,
+    /// How the channels learn the ground's intensity from their innovations.
+    pub learning: IntensityLearning,
+}
+
+/// How a channel learns the ground's intensity from its innovations (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IntensityLearning {
+    /// The memory of the innovations' lag-one correlation (s).
+    pub memory: f64,
+    /// The change of the scale's logarithm per sample and unit correlation.
+    pub rate: f64,
+    /// The lowest scale of S0.
+    pub floor: f64,
+    /// The memory of the innovations' normalised square (s).
+    pub surprise_memory: f64,
+    /// The normalised square beyond which the scale opens at once, by its ratio to it.
+    pub surprise_threshold: f64,
 }
 
 /// The model over one communication step: the transition exp(A h) and the process noise
@@ -69,6 +99,13 @@ impl GroundModel {
             intensity: tuning.ground_intensity,
             noise: tuning.input_noise,
             memory: tuning.rest_fade,
+            learning: IntensityLearning {
+                memory: tuning.intensity_memory,
+                rate: tuning.intensity_rate,
+                floor: tuning.intensity_floor,
+                surprise_memory: tuning.surprise_memory,
+                surprise_threshold: tuning.surprise_threshold,
+            },
         }
     }
 
@@ -129,13 +166,28 @@ pub struct Discretisations {
 /// A covariance predicted over a step: its inputs and results.
 #[derive(Clone, Copy, Debug)]
 struct Prediction {
-    /// The time since the last sample (s) and the covariance then.
+    /// The time since the last sample (s), the covariance then and the scale of S0.
     step: f64,
     from: Matrix,
-    /// exp(A h), the covariance predicted and the weight the activity keeps, e^(-h / memory).
+    scale: f64,
+    /// exp(A h), the covariance predicted and the weights the recent means keep.
     transition: Matrix,
     covariance: Matrix,
-    forgetting: f64,
+    keeps: Keeps,
+}
+
+/// The weights the recent means keep over a step h, e^(-h / memory) with their memories: the
+/// activity's, the innovations' correlation's, their normalised square's.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct Keeps {
+    activity: f64,
+    correlation: f64,
+    surprise: f64,
+}
+
+impl Keeps {
+    /// Over no time: everything kept.
+    const ALL: Keeps = Keeps { activity: 1.0, correlation: 1.0, surprise: 1.0 };
 }
 
 /// A covariance updated by a sample: the prior, the gain and the posterior.
@@ -189,27 +241,34 @@ impl Discretisations {
         d
     }
 
-    /// The prediction over `step` seconds of a state of covariance `from`: exp(A h), the
-    /// predicted covariance and e^(-h / memory). A pure function of its inputs, kept for the
-    /// next call: every channel sampled at the same times has the same covariances, and a
-    /// steady filter repeats them to the bit.
-    fn predict(&mut self, step: f64, from: &Matrix) -> (Matrix, Matrix, f64) {
+    /// The prediction over `step` seconds of a state of covariance `from` under S0 scaled by
+    /// `scale`: exp(A h), the predicted covariance and the weights the recent means keep. A
+    /// pure function of its inputs, kept for the next call: every channel sampled at the same
+    /// times under the same scale has the same covariances, and a steady filter repeats them
+    /// to the bit.
+    fn predict(&mut self, step: f64, from: &Matrix, scale: f64) -> (Matrix, Matrix, Keeps) {
         let step = rounded(step);
-        if let Some(p) = self.prediction.as_ref().filter(|p| p.step == step && same(&p.from, from)) {
-            return (p.transition, p.covariance, p.forgetting);
+        let kept = |p: &&Prediction| p.step == step && p.scale == scale && same(&p.from, from);
+        if let Some(p) = self.prediction.as_ref().filter(kept) {
+            return (p.transition, p.covariance, p.keeps);
         }
-        let forgetting = libm::exp(-step / self.model.memory);
+        let (model, learning) = (&self.model, &self.model.learning);
+        let keeps = Keeps {
+            activity: libm::exp(-step / model.memory),
+            correlation: libm::exp(-step / learning.memory),
+            surprise: libm::exp(-step / learning.surprise_memory),
+        };
         let d = self.of(step);
         let mut covariance = product(&product(&d.transition, from), &transpose(&d.transition));
         for (row, noise) in covariance.iter_mut().zip(&d.process) {
             for (c, q) in row.iter_mut().zip(noise) {
-                *c += q;
+                *c += scale * q;
             }
         }
         symmetrise(&mut covariance);
         let transition = d.transition;
-        self.prediction = Some(Prediction { step, from: *from, transition, covariance, forgetting });
-        (transition, covariance, forgetting)
+        self.prediction = Some(Prediction { step, from: *from, scale, transition, covariance, keeps });
+        (transition, covariance, keeps)
     }
 
     /// The update of the covariance `prior` by a displacement's sample: the gain
@@ -240,6 +299,8 @@ pub struct ChannelEstimate {
     /// The mean square of the ground's estimated velocity over the recent `memory` (m^2/s^2):
     /// how strongly the ground has been moving, a continuous function of the samples.
     activity: f64,
+    /// What the innovations so far say of the ground's intensity.
+    innovations: Innovations,
     /// The prediction at `time` before its sample: a sample given again at the same time (an
     /// interval repeated) replaces the last one instead of counting twice.
     prior: Prior,
@@ -254,8 +315,57 @@ struct Prior {
     covariance: Matrix,
     /// The activity before the sample.
     activity: f64,
-    /// The weight the activity before keeps: e^(-h / memory) over the step h since then.
-    forgetting: f64,
+    /// The innovations' statistics before the sample.
+    innovations: Innovations,
+    /// The weights the recent means before keep over the step since then.
+    keeps: Keeps,
+}
+
+/// A channel's recent innovations and the scale of S0 they give (`IntensityLearning`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct Innovations {
+    /// The scale of S0 (1: as given).
+    scale: f64,
+    /// The recent mean square of the innovations (m^2).
+    power: f64,
+    /// The recent mean product of each innovation with the one before (m^2).
+    lag_product: f64,
+    /// The last innovation (m).
+    last: f64,
+    /// The recent mean of the innovations' squares over their predicted variances.
+    surprise: f64,
+}
+
+impl Innovations {
+    /// None yet: S0 as given.
+    const NONE: Innovations =
+        Innovations { scale: 1.0, power: 0.0, lag_product: 0.0, last: 0.0, surprise: 0.0 };
+
+    /// After the innovation `innovation` of predicted variance `variance`, the recent means
+    /// keeping `keeps` of what they were.
+    fn after(self, innovation: f64, variance: f64, keeps: Keeps, learning: &IntensityLearning) -> Self {
+        let mean = |keep: f64, was: f64, now: f64| keep * was + (1.0 - keep) * now;
+        let power = mean(keeps.correlation, self.power, innovation * innovation);
+        let lag_product = mean(keeps.correlation, self.lag_product, innovation * self.last);
+        let surprise = mean(keeps.surprise, self.surprise, innovation * innovation / variance);
+        let mut scale = self.scale;
+        // A channel whose samples were all zero (a tower at rest, the vertical inputs) has had
+        // no innovations to learn from.
+        if power > 0.0 {
+            // The lag-one correlation, weighed down where the innovations are far below what
+            // the prediction allows for: samples more exact than assumed say nothing of the
+            // noise, and the update goes to zero with them (a continuous function of the
+            // samples, 1e-12 m of noise on samples at rest included).
+            let whiteness = learning.rate * lag_product / power.max(variance);
+            let excess = surprise / learning.surprise_threshold;
+            let alarm = if excess > 1.0 { libm::log(excess) } else { 0.0 };
+            // At its top the scale stays there while the innovations ask for more.
+            if scale < 1.0 || whiteness + alarm < 0.0 {
+                scale = (scale * libm::exp(whiteness + alarm)).clamp(learning.floor, 1.0);
+            }
+        }
+        Innovations { scale, power, lag_product, last: innovation, surprise }
+    }
 }
 
 impl ChannelEstimate {
@@ -265,8 +375,9 @@ impl ChannelEstimate {
         let (u, rate) = model.stationary_filter_variances();
         let mut covariance = [[0.0; 4]; 4];
         (covariance[0][0], covariance[2][2], covariance[3][3]) = (FIRST_VARIANCE, u, rate);
-        let prior = Prior { mean: [0.0; 4], covariance, activity: 0.0, forgetting: 1.0 };
-        ChannelEstimate { time, mean: [0.0; 4], covariance, activity: 0.0, prior }
+        let innovations = Innovations::NONE;
+        let prior = Prior { mean: [0.0; 4], covariance, activity: 0.0, innovations, keeps: Keeps::ALL };
+        ChannelEstimate { time, mean: [0.0; 4], covariance, activity: 0.0, innovations, prior }
     }
 
     /// Whether the estimate's mean is zero: its forecast is then zero at every time.
@@ -277,25 +388,38 @@ impl ChannelEstimate {
     /// Whether every number of the estimate is finite.
     pub fn is_finite(&self) -> bool {
         let numbers = |v: &Vector, m: &Matrix| v.iter().chain(m.iter().flatten()).all(|x| x.is_finite());
+        let statistics = |i: &Innovations| [i.scale, i.power, i.lag_product, i.last, i.surprise];
+        let Keeps { activity, correlation, surprise } = self.prior.keeps;
         self.time.is_finite()
             && numbers(&self.mean, &self.covariance)
             && numbers(&self.prior.mean, &self.prior.covariance)
-            && [self.activity, self.prior.activity, self.prior.forgetting].iter().all(|x| x.is_finite())
+            && [self.activity, self.prior.activity, activity, correlation, surprise]
+                .into_iter()
+                .chain(statistics(&self.innovations))
+                .chain(statistics(&self.prior.innovations))
+                .all(f64::is_finite)
+    }
+
+    /// The scale of S0 the innovations so far give (1: the ground model as given).
+    pub fn intensity_scale(&self) -> f64 {
+        self.innovations.scale
     }
 
     /// Takes the sample `value` at `time` (not before the last one): the prediction over the
-    /// time since the last sample, then the update, and the activity weighs in the estimated
-    /// acceleration.
+    /// time since the last sample under the intensity learnt so far, then the update; the
+    /// activity weighs in the estimated velocity, the innovation in what is learnt.
     pub fn measure(&mut self, steps: &mut Discretisations, time: f64, value: f64) {
         let before = self.covariance;
         let advanced = time > self.time;
         if advanced {
-            let (transition, covariance, forgetting) = steps.predict(time - self.time, &self.covariance);
+            let (transition, covariance, keeps) =
+                steps.predict(time - self.time, &self.covariance, self.innovations.scale);
             let mean = apply(&transition, &self.mean);
             self.time = time;
-            self.prior = Prior { mean, covariance, activity: self.activity, forgetting };
+            let (activity, innovations) = (self.activity, self.innovations);
+            self.prior = Prior { mean, covariance, activity, innovations, keeps };
         }
-        let Prior { mean, covariance, activity, forgetting } = self.prior;
+        let Prior { mean, covariance, activity, innovations, keeps } = self.prior;
         let (gain, mut posterior) = steps.update(&covariance);
         // The covariance does not depend on the samples, only on the steps: over equal steps it
         // converges, and in floating point then cycles in its last bits. Once a step maps it
@@ -308,7 +432,9 @@ impl ChannelEstimate {
         self.mean = std::array::from_fn(|i| mean[i] + gain[i] * innovation);
         self.covariance = posterior;
         let velocity = self.mean[1];
-        self.activity = forgetting * activity + (1.0 - forgetting) * velocity * velocity;
+        self.activity = keeps.activity * activity + (1.0 - keeps.activity) * velocity * velocity;
+        let variance = covariance[0][0] + steps.model().noise * steps.model().noise;
+        self.innovations = innovations.after(innovation, variance, keeps, &steps.model().learning);
     }
 
     /// The r.m.s. of the ground's estimated velocity over the recent memory (m/s).
@@ -401,15 +527,89 @@ fn symmetrise(m: &mut Matrix) {
 mod tests {
     use super::*;
 
-    const MODEL: GroundModel =
-        GroundModel { frequency: 3.0, damping: 0.6, intensity: 0.2, noise: 1e-4, memory: 0.1 };
+    /// The default ground model with S0 as given (nothing learnt): the filter of the textbook.
+    const MODEL: GroundModel = GroundModel {
+        frequency: 3.0,
+        damping: 0.6,
+        intensity: 0.2,
+        noise: 1e-4,
+        memory: 0.1,
+        learning: IntensityLearning {
+            memory: 1.0,
+            rate: 0.0,
+            floor: 0.01,
+            surprise_memory: 0.025,
+            surprise_threshold: 4.0,
+        },
+    };
 
     fn filter(samples: impl Iterator<Item = (f64, f64)>) -> ChannelEstimate {
-        let (mut estimate, mut steps) = (ChannelEstimate::at_rest(&MODEL, 0.0), Discretisations::new(MODEL));
+        filter_with(MODEL, samples)
+    }
+
+    fn filter_with(model: GroundModel, samples: impl Iterator<Item = (f64, f64)>) -> ChannelEstimate {
+        let (mut estimate, mut steps) = (ChannelEstimate::at_rest(&model, 0.0), Discretisations::new(model));
         for (t, value) in samples {
             estimate.measure(&mut steps, t, value);
         }
         estimate
+    }
+
+    /// The layer's own ground model, which learns S0's scale.
+    fn learning() -> GroundModel {
+        let model = GroundModel::of(&PreviewTuning::default());
+        assert_eq!(GroundModel { learning: MODEL.learning, ..model }, MODEL);
+        model
+    }
+
+    /// Samples every 5 ms of `signal` plus white noise of `sigma` (seed 5).
+    fn sampled(signal: impl Fn(f64) -> f64, sigma: f64, count: usize) -> Vec<(f64, f64)> {
+        let mut random = crate::splitmix64::SplitMix64::new(5);
+        (1..=count).map(|k| k as f64 * 0.005).map(|t| (t, signal(t) + sigma * random.next_normal())).collect()
+    }
+
+    /// Noiseless samples correlate: S0 stays as given, to the bit, and so does the estimate.
+    #[test]
+    fn noiseless_samples_keep_the_intensity_as_given() {
+        let samples = sampled(|t| 0.01 * libm::sin(7.0 * t) + 0.002 * libm::sin(23.0 * t), 0.0, 8000);
+        let learnt = filter_with(learning(), samples.iter().copied());
+        assert_eq!(learnt.intensity_scale(), 1.0);
+        assert_eq!(learnt.mean, filter(samples.into_iter()).mean);
+    }
+
+    /// Noise on a ground at rest: the louder model chases it, its innovations alternate, and
+    /// the scale falls (measured: at the floor, 0.01, after 20 s); it stays a continuous
+    /// function of the samples (1e-12 m on each moves it by round-off).
+    #[test]
+    fn noise_on_a_ground_at_rest_lowers_the_intensity() {
+        let noisy = sampled(|_| 0.0, 1e-4, 4000);
+        let learnt = filter_with(learning(), noisy.iter().copied());
+        println!("S0's scale after 20 s of noise: {}", learnt.intensity_scale());
+        assert!(learnt.intensity_scale() < 0.05, "{}", learnt.intensity_scale());
+        let moved = noisy.iter().enumerate().map(|(k, &(t, v))| (t, v + 1e-12 * (k as f64).sin()));
+        let scale = filter_with(learning(), moved).intensity_scale();
+        assert!((scale - learnt.intensity_scale()).abs() <= 1e-6 * scale, "{scale}");
+    }
+
+    /// A ground that starts to move after noisy rest opens S0 at once: within the 0.1 m pulse's
+    /// first 10 samples (50 ms, 2.4 mm) the scale is back from its floor to 1 (measured: at
+    /// the 10th).
+    #[test]
+    fn a_ground_that_starts_to_move_opens_the_intensity_at_once() {
+        let pulse = |t: f64| {
+            let s = t - 20.0;
+            if s > 0.0 {
+                0.05 * (1.0 - libm::cos(2.0 * std::f64::consts::PI * s))
+            } else {
+                0.0
+            }
+        };
+        let scale_after =
+            |n: usize| filter_with(learning(), sampled(pulse, 1e-4, n).into_iter()).intensity_scale();
+        let opened = (4000..=4010).find(|&n| scale_after(n) == 1.0).map(|n| n - 4000);
+        println!("S0's scale {} before the pulse, 1 after {opened:?} of its samples", scale_after(4000));
+        assert!(scale_after(4000) < 0.05, "{}", scale_after(4000));
+        assert!(opened.is_some());
     }
 
     /// The kept covariance leaves the estimate where the textbook filter puts it, to rounding,
