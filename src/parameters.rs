@@ -173,7 +173,8 @@ pub struct PreviewTuning {
     /// The intensity S0 of the ground model's bedrock white noise ((m/s^2)^2 s/rad): with the
     /// input noise, how fast the estimate follows the samples (the section 6.5 rows and their
     /// noisy variants, 0.02-20 swept; 0.001-0.2 over four draws of the noise in BENCHMARKS.md
-    /// section 8: none serves both the noisy and the noiseless rows).
+    /// section 8: none serves both the noisy and the noiseless rows, and the estimator scales
+    /// it down by what the samples say, `intensity_rate`).
     pub ground_intensity: f64,
     /// The memory of the estimator's statistic of its innovations' whiteness (s; their lag-one
     /// correlation over it, from which it learns the ground's intensity): chosen on the TAP017

@@ -26,8 +26,9 @@ enum Ground {
 struct Inputs {
     /// Held over each step (rate 0) or linear to the next sample.
     held: bool,
-    /// The standard deviation of white noise on each sample (m), and the draw.
+    /// The standard deviation of white noise on each sample (m).
     noise: f64,
+    /// The noise's draw (the seed of its generator).
     seed: u64,
 }
 

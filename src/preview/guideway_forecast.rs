@@ -356,6 +356,7 @@ impl GuidewayForecast {
 /// four lanes at a time held in registers over all the rows (independent lanes, which
 /// vectorise), each lane summed in the rows' order.
 fn sum_of_rows(scales: &[f64], rows: &[f64], out: &mut [f64]) {
+    // Without a cable `out` is empty, and no chunk of no width (which panics) is taken.
     let width = out.len();
     let blocks = width / 4 * 4;
     for start in (0..blocks).step_by(4) {
