@@ -49,29 +49,54 @@ fn row(preset: Parameters, ground: Ground) -> Parameters {
     p
 }
 
+/// A row's tower samples, noise included, as an importer sends them step by step.
+struct Samples {
+    record: Option<DisplacementRecord>,
+    ground: Ground,
+    begin: f64,
+    inputs: Inputs,
+    noise: SplitMix64,
+    /// The next sample, at the simulation's time.
+    next: f64,
+}
+
+impl Samples {
+    fn of(p: &Parameters, ground: Ground, inputs: Inputs) -> Self {
+        let record = matches!(ground, Ground::Tap017).then(tap017);
+        let begin = p.train.entry_time + if let Ground::Pulse(shift) = ground { shift } else { 0.0 };
+        let mut samples =
+            Samples { record, ground, begin, inputs, noise: SplitMix64::new(inputs.seed), next: 0.0 };
+        samples.next = samples.signal(0.0) + inputs.noise * samples.noise.next_normal();
+        samples
+    }
+
+    fn signal(&self, t: f64) -> f64 {
+        match (&self.record, self.ground) {
+            (Some(r), _) => r.at(t),
+            (None, Ground::Pulse(_)) if (self.begin..self.begin + 1.0).contains(&t) => {
+                0.05 * (1.0 - (2.0 * std::f64::consts::PI * (t - self.begin)).cos())
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// Steps `sim` to `until` (s).
+    fn drive(&mut self, sim: &mut Simulation, until: f64) {
+        while sim.time() < until - 1e-9 {
+            let t = sim.time();
+            let now = self.next;
+            self.next = self.signal(t + COMMUNICATION) + self.inputs.noise * self.noise.next_normal();
+            let rate = if self.inputs.held { 0.0 } else { (self.next - now) / COMMUNICATION };
+            let input = LinearInput { value: now, rate };
+            sim.advance(COMMUNICATION, input, input).unwrap();
+        }
+    }
+}
+
 /// Runs a row to a second after the crossing: the simulation at its end.
 fn run(p: &Parameters, ground: Ground, inputs: Inputs) -> Simulation {
-    let record = matches!(ground, Ground::Tap017).then(tap017);
-    let begin = p.train.entry_time + if let Ground::Pulse(shift) = ground { shift } else { 0.0 };
-    let signal = |t: f64| match (&record, ground) {
-        (Some(r), _) => r.at(t),
-        (None, Ground::Pulse(_)) if (begin..begin + 1.0).contains(&t) => {
-            0.05 * (1.0 - (2.0 * std::f64::consts::PI * (t - begin)).cos())
-        }
-        _ => 0.0,
-    };
-    let mut noise = SplitMix64::new(inputs.seed);
     let mut sim = Simulation::new(p.clone()).unwrap();
-    let end = p.crossing_window().1 + 1.0;
-    let mut next = signal(0.0) + inputs.noise * noise.next_normal();
-    while sim.time() < end - 1e-9 {
-        let t = sim.time();
-        let now = next;
-        next = signal(t + COMMUNICATION) + inputs.noise * noise.next_normal();
-        let rate = if inputs.held { 0.0 } else { (next - now) / COMMUNICATION };
-        let input = LinearInput { value: now, rate };
-        sim.advance(COMMUNICATION, input, input).unwrap();
-    }
+    Samples::of(p, ground, inputs).drive(&mut sim, p.crossing_window().1 + 1.0);
     sim
 }
 
@@ -244,6 +269,27 @@ fn a_held_run_restored_from_its_snapshot_continues_bit_for_bit() {
     drive(&mut again, p.crossing_window().1 + 1.0);
     assert_eq!(again.state().maxima, whole.state().maxima);
     assert_eq!(again.state().preview_fallbacks, whole.state().preview_fallbacks);
+}
+
+#[test]
+fn a_noisy_run_restored_with_what_its_estimator_learnt_continues_bit_for_bit() {
+    // What the estimator has learnt of the ground's intensity is in the state: 40 s of noisy
+    // TAP017 samples have scaled S0 down before the restore (measured 0.020; 0.054-0.059 during
+    // the crossing, where the innovations are white at about a twentieth of S0), and the
+    // restored run goes on as the whole one.
+    let (ground, inputs) = (Ground::Tap017, Inputs { noise: 1e-4, ..HELD });
+    let p = row(Parameters::mg1(), ground);
+    let whole = run(&p, ground, inputs);
+    let mut samples = Samples::of(&p, ground, inputs);
+    let mut first = Simulation::new(p.clone()).unwrap();
+    samples.drive(&mut first, 40.0);
+    let scale = first.state().preview.as_ref().unwrap().ground.horizontal[0].intensity_scale();
+    println!("S0's scale after 40 s of noisy samples: {scale}");
+    assert!(scale < 0.5, "{scale}");
+    let mut again = Simulation::restore(first.snapshot()).unwrap();
+    samples.drive(&mut again, p.crossing_window().1 + 1.0);
+    assert_eq!(again.state().maxima, whole.state().maxima);
+    assert_eq!(again.state().preview, whole.state().preview);
 }
 
 #[test]
