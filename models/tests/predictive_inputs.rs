@@ -249,24 +249,11 @@ fn a_held_run_restored_from_its_snapshot_continues_bit_for_bit() {
     let ground = Ground::Pulse(0.0);
     let p = row(Parameters::mg1(), ground);
     let whole = run(&p, ground, HELD);
-    let signal = |t: f64| {
-        let begin = p.train.entry_time;
-        if (begin..begin + 1.0).contains(&t) {
-            0.05 * (1.0 - (2.0 * std::f64::consts::PI * (t - begin)).cos())
-        } else {
-            0.0
-        }
-    };
-    let drive = |sim: &mut Simulation, until: f64| {
-        while sim.time() < until - 1e-9 {
-            let input = LinearInput { value: signal(sim.time()), rate: 0.0 };
-            sim.advance(COMMUNICATION, input, input).unwrap();
-        }
-    };
+    let mut samples = Samples::of(&p, ground, HELD);
     let mut first = Simulation::new(p.clone()).unwrap();
-    drive(&mut first, p.train.entry_time + 0.5);
+    samples.drive(&mut first, p.train.entry_time + 0.5);
     let mut again = Simulation::restore(first.snapshot()).unwrap();
-    drive(&mut again, p.crossing_window().1 + 1.0);
+    samples.drive(&mut again, p.crossing_window().1 + 1.0);
     assert_eq!(again.state().maxima, whole.state().maxima);
     assert_eq!(again.state().preview_fallbacks, whole.state().preview_fallbacks);
 }

@@ -344,10 +344,9 @@ impl Innovations {
     /// After the innovation `innovation` of predicted variance `variance`, the recent means
     /// keeping `keeps` of what they were.
     fn after(self, innovation: f64, variance: f64, keeps: Keeps, learning: &IntensityLearning) -> Self {
-        let mean = |keep: f64, was: f64, now: f64| keep * was + (1.0 - keep) * now;
-        let power = mean(keeps.correlation, self.power, innovation * innovation);
-        let lag_product = mean(keeps.correlation, self.lag_product, innovation * self.last);
-        let surprise = mean(keeps.surprise, self.surprise, innovation * innovation / variance);
+        let power = recent(keeps.correlation, self.power, innovation * innovation);
+        let lag_product = recent(keeps.correlation, self.lag_product, innovation * self.last);
+        let surprise = recent(keeps.surprise, self.surprise, innovation * innovation / variance);
         let mut scale = self.scale;
         // A channel whose samples were all zero (a tower at rest, the vertical inputs) has had
         // no innovations to learn from.
@@ -432,9 +431,10 @@ impl ChannelEstimate {
         self.mean = std::array::from_fn(|i| mean[i] + gain[i] * innovation);
         self.covariance = posterior;
         let velocity = self.mean[1];
-        self.activity = keeps.activity * activity + (1.0 - keeps.activity) * velocity * velocity;
-        let variance = covariance[0][0] + steps.model().noise * steps.model().noise;
-        self.innovations = innovations.after(innovation, variance, keeps, &steps.model().learning);
+        self.activity = recent(keeps.activity, activity, velocity * velocity);
+        let model = steps.model();
+        let variance = covariance[0][0] + model.noise * model.noise;
+        self.innovations = innovations.after(innovation, variance, keeps, &model.learning);
     }
 
     /// The r.m.s. of the ground's estimated velocity over the recent memory (m/s).
@@ -497,6 +497,11 @@ impl GroundEstimate {
     pub fn is_finite(&self) -> bool {
         self.horizontal.iter().chain(&self.vertical).all(ChannelEstimate::is_finite) && self.start.is_finite()
     }
+}
+
+/// A recent mean that keeps `keep` of what it `was` and weighs in `now`.
+fn recent(keep: f64, was: f64, now: f64) -> f64 {
+    keep * was + (1.0 - keep) * now
 }
 
 /// x y of 4 x 4 matrices.
