@@ -233,6 +233,38 @@ impl TowerMotion {
         self.right_at(t) - self.left_at(t)
     }
 
+    /// Both towers' displacements and rates just after t (m, m/s), from the pieces that cover
+    /// the time after it: where a held input takes a new value at t, the new one. None when
+    /// the current piece starts after t (a communication point inside the step from t), which
+    /// leaves the motion before it.
+    pub fn motion_after(&self, t: f64) -> Option<((f64, f64), (f64, f64))> {
+        let after = |t: f64| t + self.boundary_rounding(t);
+        if self.start > after(t) {
+            return None;
+        }
+        let right = match self.lag {
+            None => (self.right.at(t - self.start), self.right.rate),
+            Some(lag) => {
+                let delayed = t - lag;
+                let i = self.history.partition_point(|&(start, _)| start <= after(delayed));
+                match (after(delayed) >= self.start, i.checked_sub(1).map(|i| self.history[i])) {
+                    (true, _) => (self.left_at(delayed), self.left.rate),
+                    (false, Some((start, input))) => (input.at(delayed - start), input.rate),
+                    // Before the first piece: at rest at its first value.
+                    (false, None) => {
+                        (self.history.front().map_or(self.left.value, |(_, input)| input.value), 0.0)
+                    }
+                }
+            }
+        };
+        Some(((self.left_at(t), self.left.rate), right))
+    }
+
+    /// The tower separation just after t (m), as [`Self::motion_after`].
+    pub fn separation_after(&self, t: f64) -> Option<f64> {
+        self.motion_after(t).map(|(left, right)| right.0 - left.0)
+    }
+
     /// How close to a piece boundary a delayed time near `t` counts as at it (s).
     fn boundary_rounding(&self, t: f64) -> f64 {
         BOUNDARY_TOLERANCE * self.lag.unwrap_or(0.0) + 8.0 * f64::EPSILON * t.abs()

@@ -2,6 +2,7 @@
 mod common;
 
 use common::{burst, crossing, crossing_end, run_until, still};
+use maglev_bridge::ground_motion::TowerInputs;
 use maglev_bridge::{LinearInput, Parameters, Simulation, TowerMotion};
 
 fn compare_runs(a: &Simulation, b: &Simulation) -> f64 {
@@ -149,10 +150,61 @@ fn held_and_linear_inputs_build_the_lagged_tower_alike_and_agree_on_the_pulse_ca
         1e3 * (range_held - range_linear)
     );
     assert!((a_held / a_linear - 1.0).abs() < 0.005);
-    // Issue 14 asks for 0.2 mm; a held input is the pulse delayed by half a communication step
-    // on average, which moves the gap range by about 0.3 mm here (a regression bound, not the
-    // issue's figure).
-    assert!((range_held - range_linear).abs() < 0.5e-3);
+    // Issue 14 asks for 0.2 mm: 0.19 mm measured (a held input is the pulse delayed by half a
+    // communication step on average; 0.29 mm while its new value entered each internal step as
+    // a ramp, half a step late).
+    assert!((range_held - range_linear).abs() < 0.2e-3);
+}
+
+/// The deflections at a quarter and half of the span at every 5 ms communication point of 2.5
+/// s, the bridge without the train, under the held samples of a raised-cosine pulse of 0.1 m
+/// at the left tower (the right one lagged), horizontal or vertical, with internal steps of
+/// `step`.
+fn held_pulse_deflections(step: f64, vertical: bool) -> Vec<f64> {
+    let mut p = Parameters::mg1();
+    p.solver.time_step = step;
+    p.train.entry_time = 100.0;
+    let mut sim = Simulation::new(p).unwrap();
+    let (h, span) = (0.005, sim.parameters().bridge.span);
+    let mut deflections = Vec::new();
+    for k in 0..500 {
+        let t = k as f64 * h;
+        let phase = 2.0 * std::f64::consts::PI * (t - 0.5);
+        let pulse = LinearInput {
+            value: if (0.5..=1.5).contains(&t) { 0.05 * (1.0 - phase.cos()) } else { 0.0 },
+            rate: 0.0,
+        };
+        let inputs = match vertical {
+            true => TowerInputs { left_vertical: pulse, ..Default::default() },
+            false => TowerInputs { left: pulse, ..Default::default() },
+        };
+        sim.advance_ground_to(sim.time() + h, inputs).unwrap();
+        deflections.extend([sim.deflection_at(0.25 * span), sim.deflection_at(0.5 * span)]);
+    }
+    deflections
+}
+
+#[test]
+fn the_response_to_held_inputs_converges_at_second_order_in_the_step() {
+    // A held input jumps at each communication point: a step that entered the jump as a ramp
+    // from the node's accelerations came half a step late, an error of first order in the step
+    // (measured at halving 2.5 ms and then 1.25 ms: horizontal 3.5e-4 / 1.7e-4 m, vertical
+    // 3.0e-4 / 1.6e-4 m; now 2.7e-5 / 6.7e-6 and 1.3e-5 / 3.2e-6 m).
+    for vertical in [false, true] {
+        let runs: Vec<Vec<f64>> = [2.5e-3, 1.25e-3, 0.625e-3]
+            .into_iter()
+            .map(|step| held_pulse_deflections(step, vertical))
+            .collect();
+        let largest = |a: &[f64], b: &[f64]| a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+        let peak = runs[2].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let (coarse, fine) = (largest(&runs[0], &runs[1]), largest(&runs[1], &runs[2]));
+        println!(
+            "held pulse (vertical {vertical}): peak deflection {peak:.4e} m, changes at halving the step \
+             {coarse:.3e} / {fine:.3e} m"
+        );
+        assert!(coarse / fine > 3.5, "order {:.2}", (coarse / fine).log2());
+        assert!(coarse < 1e-3 * peak, "{coarse:e} against {peak:e}");
+    }
 }
 
 #[test]

@@ -150,30 +150,30 @@ fn the_section_6_5_rows_keep_their_peaks_held_and_linear_alike() {
     // keeps the inputs as given, and a held sample reaches the beam half an interval behind the
     // ground on average, which the forecast follows (`TowerMotion::hold_lag`; without it held
     // inputs gave +5.1 / +4.0 % at 300 / 350 km/h). Measured (held against linear): TAP017 at
-    // 150 / 218 / 250 / 300 / 350 km/h 0.0 / -0.4 / 0.0 / -0.6 / -0.5 %, c = 500 m/s -0.7 %,
-    // the pulse ending 1 s before the entry +0.2 %, ending at the entry +2.1 %, 0.5 s after the
-    // entry +0.7 %; from the entry -4.4 % (asserted within 5 %: the issue's 3 % is not met
-    // there, held being the lower). Each peak is pinned within 1 % of the one BENCHMARKS.md
+    // 150 / 218 / 250 / 300 / 350 km/h -0.2 / -0.2 / 0.0 / -0.8 / -0.8 %, c = 500 m/s -0.6 %,
+    // the pulse ending 1 s before the entry +0.3 %, ending at the entry +0.7 %, 0.5 s after the
+    // entry +0.5 %; from the entry -2.8 % (-4.4 % while a held input's new value entered each
+    // step from the node as a ramp). Each peak is pinned within 1 % of the one BENCHMARKS.md
     // section 8 and REPORT.md section 6.5 give (linear, held; m/s^2).
     let with = |speed: f64, wave_speed: f64, pins: [f64; 2]| {
         let mut p = row(Parameters::mg1(), Ground::Tap017);
         (p.train.speed, p.ground.wave_speed) = (speed / 3.6, wave_speed);
         (p, Ground::Tap017, 0.03, pins)
     };
-    let pulse = |shift: f64, tolerance: f64, pins: [f64; 2]| {
-        (row(Parameters::mg1(), Ground::Pulse(shift)), Ground::Pulse(shift), tolerance, pins)
+    let pulse = |shift: f64, pins: [f64; 2]| {
+        (row(Parameters::mg1(), Ground::Pulse(shift)), Ground::Pulse(shift), 0.03, pins)
     };
     let rows = [
-        with(150.0, 1000.0, [0.523, 0.523]),
-        with(218.0, 1000.0, [0.511, 0.509]),
+        with(150.0, 1000.0, [0.523, 0.521]),
+        with(218.0, 1000.0, [0.511, 0.510]),
         with(250.0, 1000.0, [0.504, 0.504]),
-        with(300.0, 1000.0, [0.627, 0.623]),
-        with(350.0, 1000.0, [0.548, 0.545]),
-        with(218.0, 500.0, [1.881, 1.867]),
-        pulse(-2.0, 0.03, [0.458, 0.459]),
-        pulse(-1.0, 0.03, [0.584, 0.596]),
-        pulse(0.0, 0.05, [3.101, 2.964]),
-        pulse(0.5, 0.03, [3.327, 3.351]),
+        with(300.0, 1000.0, [0.627, 0.622]),
+        with(350.0, 1000.0, [0.548, 0.544]),
+        with(218.0, 500.0, [1.881, 1.870]),
+        pulse(-2.0, [0.458, 0.459]),
+        pulse(-1.0, [0.584, 0.588]),
+        pulse(0.0, [3.101, 3.013]),
+        pulse(0.5, [3.327, 3.345]),
     ];
     for (p, ground, tolerance, pins) in rows {
         let (held, linear) = (peak_in_band(&run(&p, ground, HELD)), peak_in_band(&run(&p, ground, LINEAR)));
@@ -190,24 +190,24 @@ fn a_quarter_of_the_internal_step_moves_the_held_ride_by_under_one_percent() {
     // The estimate changes only at its samples and the layer plans once per sample, its jerk
     // held between (a sampled-data controller): the internal step changes only the integration
     // (issue 26: +9.8 % on TAP017 and +22 % on the pulse from the entry with held inputs
-    // before). Measured +0.1 % on TAP017 at 218 km/h and at c = 500 m/s; on the pulses ending
-    // at the entry and from it -1.3 % and +1.2 % (asserted within 1.5 %: the issue's 1 % not
-    // met on these two).
+    // before). Measured -0.0 % on TAP017 at 218 km/h and at c = 500 m/s, and on the pulses
+    // ending at the entry and from it -0.4 % and -0.0 % (-1.3 % and +1.2 % while a held input's
+    // new value entered each step from the node as a ramp, half a step late).
     let mut c500 = row(Parameters::mg1(), Ground::Tap017);
     c500.ground.wave_speed = 500.0;
     let rows = [
-        (row(Parameters::mg1(), Ground::Tap017), Ground::Tap017, 0.01),
-        (c500, Ground::Tap017, 0.01),
-        (row(Parameters::mg1(), Ground::Pulse(-1.0)), Ground::Pulse(-1.0), 0.015),
-        (row(Parameters::mg1(), Ground::Pulse(0.0)), Ground::Pulse(0.0), 0.015),
+        (row(Parameters::mg1(), Ground::Tap017), Ground::Tap017),
+        (c500, Ground::Tap017),
+        (row(Parameters::mg1(), Ground::Pulse(-1.0)), Ground::Pulse(-1.0)),
+        (row(Parameters::mg1(), Ground::Pulse(0.0)), Ground::Pulse(0.0)),
     ];
-    for (p, ground, tolerance) in rows {
+    for (p, ground) in rows {
         let coarse = run(&p, ground, HELD);
         let mut fine = p.clone();
         fine.solver.time_step = 0.25 * coarse.internal_step();
         let (a, b) = (peak_in_band(&coarse), peak_in_band(&run(&fine, ground, HELD)));
         println!("a_v,max {a:.4} m/s^2 at {} s, {b:.4} at a quarter of it", coarse.internal_step());
-        assert!((a - b).abs() <= tolerance * b, "{a} {b}");
+        assert!((a - b).abs() <= 0.01 * b, "{a} {b}");
     }
 }
 

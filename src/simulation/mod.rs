@@ -186,6 +186,10 @@ pub struct DynamicState {
     /// The towers' vertical motion at the last node: the beam's modal state there is the
     /// deflection less the straight line between its ends (docs/INTERPRETATION.md).
     pub support: SupportMotion,
+    /// The tower separation the beam's accelerations at the last node balance (m): where a
+    /// held input takes a new value at the node, the next step starts from the force of the
+    /// new one (`Simulation::start_accelerations`).
+    pub balanced_separation: f64,
     /// Crossing maxima.
     pub maxima: CrossingMaxima,
     /// Convergence of the last interval.
@@ -218,6 +222,7 @@ impl DynamicState {
             ground: TowerMotion::new(lag, start),
             vertical: TowerMotion::new(lag, start),
             support: SupportMotion::default(),
+            balanced_separation: 0.0,
             // Before the crossing window the gap extremes are the nominal gap, not 0.
             maxima: CrossingMaxima { min_gap: nominal_gap, max_gap: nominal_gap, ..Default::default() },
             report: StepReport::default(),

@@ -6,7 +6,7 @@
 
 use super::corrector::{correct_mass, RuleInputs};
 use super::crossing::StateView;
-use super::workspace::StepAhead;
+use super::workspace::{StepAhead, StepInputs};
 use super::{Simulation, SolverError};
 use crate::beam::{mode_shapes, NewmarkBeam, SupportMotion};
 use crate::control::Plan;
@@ -17,24 +17,26 @@ use crate::preview::PreviewView;
 use crate::vehicle::{integrate_error, GuidewayMotion, MassState};
 
 impl Simulation {
-    /// The grid step from the last node to the next with the input at that node, into the
-    /// workspace: solved, or the step solved ahead when that input is the same.
+    /// The grid step from the last node to the next with the inputs over it, into the
+    /// workspace: solved, or the step solved ahead when those inputs are the same.
     fn solve_next(&mut self) -> Result<StepAhead, SolverError> {
         let node = self.state.node;
-        let t1 = self.grid().node_time(node + 1);
-        let separation = self.state.ground.separation_at(t1);
-        let support = self.support_at(t1);
+        let grid = self.grid();
+        let (t0, t1) = (grid.node_time(node), grid.node_time(node + 1));
+        let (ground, vertical) = (&self.state.ground, &self.state.vertical);
+        let inputs = StepInputs {
+            start_separation: ground.separation_after(t0).unwrap_or(self.state.balanced_separation),
+            start_support: vertical
+                .motion_after(t0)
+                .map_or(self.state.support, |(left, right)| SupportMotion { left, right }),
+            separation: ground.separation_at(t1),
+            support: self.support_at(t1),
+        };
         match self.ahead.take() {
-            Some(ahead)
-                if ahead.node == node
-                    && ahead.separation.to_bits() == separation.to_bits()
-                    && ahead.support == support =>
-            {
-                Ok(ahead)
-            }
+            Some(ahead) if ahead.node == node && ahead.inputs.same_as(&inputs) => Ok(ahead),
             _ => {
-                let convergence = self.solve_step(self.step, t1, (separation, support))?;
-                Ok(StepAhead { node, separation, support, convergence })
+                let convergence = self.solve_step(self.step, t1, inputs)?;
+                Ok(StepAhead { node, inputs, convergence })
             }
         }
     }
@@ -48,7 +50,7 @@ impl Simulation {
         let view =
             StateView { q: &w.q, qd: &w.qd, qdd: &w.qdd, masses: &w.next_masses, support: w.support_end };
         self.check_finite(t1, view)?;
-        self.commit(t1, h);
+        self.commit(t1, h, step.inputs.separation);
         Ok(step.convergence)
     }
 
@@ -87,18 +89,13 @@ impl Simulation {
         SupportMotion { left, right }
     }
 
-    /// One Newmark step of length h ending at t1 with the tower separation and the towers'
-    /// vertical motion there (`ground`): predictor, then beam solve, mass correction and
-    /// equilibrium check until the unbalanced forces vanish. The result stays in the workspace.
-    fn solve_step(
-        &mut self,
-        h: f64,
-        t1: f64,
-        ground: (f64, SupportMotion),
-    ) -> Result<(usize, f64), SolverError> {
+    /// One Newmark step of length h ending at t1 with the towers' `inputs` over it: predictor,
+    /// then beam solve, mass correction and equilibrium check until the unbalanced forces
+    /// vanish. The result stays in the workspace.
+    fn solve_step(&mut self, h: f64, t1: f64, inputs: StepInputs) -> Result<(usize, f64), SolverError> {
         let (tolerance, max_iterations) =
             (self.parameters.solver.tolerance, self.parameters.solver.max_iterations);
-        self.predict(h, t1, ground);
+        self.predict(h, t1, inputs);
         let mut residual = f64::INFINITY;
         let mut iterations = 0;
         let mut relaxation = 1.0;
@@ -156,14 +153,14 @@ impl Simulation {
         }
     }
 
-    /// Predictor of the step of h ending at t1 (tower separation and vertical motion `ground`
-    /// there): the beam's Newmark equations factored with their right side, the masses placed
-    /// at t1 with their predictors, and the predicted loads.
-    fn predict(&mut self, h: f64, t1: f64, ground: (f64, SupportMotion)) {
+    /// Predictor of the step of h ending at t1 with the towers' `inputs` over it: the beam's
+    /// Newmark equations factored with their right side, the masses placed at t1 with their
+    /// predictors, and the predicted loads.
+    fn predict(&mut self, h: f64, t1: f64, inputs: StepInputs) {
         let (beta, gamma) = (self.parameters.solver.newmark_beta, self.parameters.solver.newmark_gamma);
         self.work.factors = StepFactors::new(h, beta, gamma);
         self.plan_preview(self.grid().node_time(self.state.node));
-        self.predict_beam(h, ground);
+        self.predict_beam(h, inputs);
         self.place_masses(t1);
         for k in 0..self.offsets.len() {
             let s = &self.state.masses[k];
@@ -184,8 +181,16 @@ impl Simulation {
     /// inputs do at a node), and measures its predictor from the line at the end, so that the
     /// equations of q stay as they are; the exact step, whose own stiffness acts on z, adds the
     /// line's force c P v' + s_n P v at the end (`line_force`).
-    fn predict_beam(&mut self, h: f64, (separation, support): (f64, SupportMotion)) {
+    ///
+    /// The step's force is linear from its start to its end. Where a held input takes a new
+    /// value at the start node, the step starts from the force of the new value, not from the
+    /// accelerations the node balanced with the old one (`start_accelerations`): a stair
+    /// entered as a ramp over the first step came a half step late, and the response to held
+    /// inputs converged at first order in the step.
+    fn predict_beam(&mut self, h: f64, inputs: StepInputs) {
         let (beta, gamma) = (self.parameters.solver.newmark_beta, self.parameters.solver.newmark_gamma);
+        let StepInputs { separation, support, .. } = inputs;
+        self.start_accelerations(inputs);
         let w = &mut self.work;
         let s = &self.state;
         w.support_end = support;
@@ -202,10 +207,11 @@ impl Simulation {
         let delta_tension = self.beam.support_tension(separation);
         for i in 0..s.q.len() {
             let (q0, v0) = start(i);
+            let a0 = w.start_qdd[i];
             (w.q_pred[i], w.v_pred[i]) = match &self.exact {
-                Some(exact) => exact.free_step(i, q0, v0, s.qdd[i]),
+                Some(exact) => exact.free_step(i, q0, v0, a0),
                 None => {
-                    let predictor = Predictor::new(q0, v0, s.qdd[i], h, beta, gamma);
+                    let predictor = Predictor::new(q0, v0, a0, h, beta, gamma);
                     (predictor.displacement, predictor.velocity)
                 }
             };
@@ -234,6 +240,49 @@ impl Simulation {
                 &w.v_pred,
                 &mut w.base_rhs,
             );
+        }
+    }
+
+    /// The beam's accelerations the step starts from, into the workspace: the node's, plus
+    /// the change of the forces of eq. (36) where the inputs just after the node differ from
+    /// those the node balanced. A new separation changes the support forcing and the tension's
+    /// stiffness; a new vertical position of the towers, the deflection continuous, moves the
+    /// modal state q = z - P v by the line's change, which its stiffness, the cable's and the
+    /// damping (with the line's rate) feel at once.
+    fn start_accelerations(&mut self, inputs: StepInputs) {
+        let (s, w, beam) = (&self.state, &mut self.work, &self.beam);
+        w.start_qdd.copy_from_slice(&s.qdd);
+        let jump = inputs.start_separation - s.balanced_separation;
+        let support_jump = inputs.start_support != s.support;
+        if jump == 0.0 && !support_jump {
+            return;
+        }
+        let tension = beam.support_tension(inputs.start_separation);
+        let tension_change = tension - beam.support_tension(s.balanced_separation);
+        let forcing = beam.support_forcing() * jump;
+        let horizontal = |i: usize| {
+            let k2 = beam.wavenumbers[i] * beam.wavenumbers[i];
+            forcing * beam.cable_vector[i] - k2 * tension_change * s.q[i]
+        };
+        if !support_jump {
+            for (i, a) in w.start_qdd.iter_mut().enumerate() {
+                *a += horizontal(i) / beam.mass_per_length;
+            }
+            return;
+        }
+        let (start, node) = (inputs.start_support, s.support);
+        let change = SupportMotion {
+            left: (start.left.0 - node.left.0, start.left.1 - node.left.1),
+            right: (start.right.0 - node.right.0, start.right.1 - node.right.1),
+        };
+        let (line, line_rate) = (&mut w.line_change.0, &mut w.line_change.1);
+        beam.line_coefficients(&change, line, line_rate);
+        let cable = beam.cable_coupling() * dot(&beam.cable_vector, line);
+        for (i, a) in w.start_qdd.iter_mut().enumerate() {
+            let vertical = beam.modal_stiffness(i, tension) * line[i]
+                + cable * beam.cable_vector[i]
+                + beam.damping * line_rate[i];
+            *a += (horizontal(i) + vertical) / beam.mass_per_length;
         }
     }
 
@@ -384,7 +433,7 @@ impl Simulation {
 
     /// Accepts the grid step to node t1: copies the work buffers into the state and updates the
     /// maxima.
-    fn commit(&mut self, t1: f64, h: f64) {
+    fn commit(&mut self, t1: f64, h: f64, separation: f64) {
         let w = &mut self.work;
         let s = &mut self.state;
         s.q.copy_from_slice(&w.q);
@@ -396,6 +445,7 @@ impl Simulation {
         std::mem::swap(&mut s.masses, &mut w.next_masses);
         s.node += 1;
         s.support = w.support_end;
+        s.balanced_separation = separation;
         s.ground.forget_before(t1);
         s.vertical.forget_before(t1);
         if let Some(memory) = &s.preview {
@@ -547,5 +597,6 @@ impl Simulation {
             }
             self.state.qdd[i] = force / self.beam.mass_per_length;
         }
+        self.state.balanced_separation = separation;
     }
 }

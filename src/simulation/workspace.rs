@@ -11,12 +11,34 @@ use crate::vehicle::MassState;
 pub(super) struct StepAhead {
     /// The node it starts from.
     pub node: u64,
-    /// The tower separation at its end node that it was solved for (m).
-    pub separation: f64,
-    /// The towers' vertical motion there that it was solved for.
-    pub support: SupportMotion,
+    /// The inputs it was solved for.
+    pub inputs: StepInputs,
     /// Its iterations and residual.
     pub convergence: (usize, f64),
+}
+
+/// What the towers give one grid step: the separation (m) and their vertical motion just
+/// after its start node (a held input's new value there) and at its end node.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct StepInputs {
+    /// The separation just after the start node.
+    pub start_separation: f64,
+    /// The towers' vertical motion just after the start node.
+    pub start_support: SupportMotion,
+    /// The separation at the end node.
+    pub separation: f64,
+    /// The towers' vertical motion at the end node.
+    pub support: SupportMotion,
+}
+
+impl StepInputs {
+    /// Whether `other` is the same to the bit.
+    pub fn same_as(&self, other: &StepInputs) -> bool {
+        self.start_separation.to_bits() == other.start_separation.to_bits()
+            && self.start_support == other.start_support
+            && self.separation.to_bits() == other.separation.to_bits()
+            && self.support == other.support
+    }
 }
 
 /// Preallocated buffers of the stepping loop (no allocation per step).
@@ -64,6 +86,8 @@ pub(super) struct Workspace {
     pub qd: Vec<f64>,
     /// Modal accelerations (m/s^2).
     pub qdd: Vec<f64>,
+    /// The modal accelerations the step starts from (`Simulation::start_accelerations`).
+    pub start_qdd: Vec<f64>,
     /// Unbalanced generalised forces of the last pass (N).
     pub unbalanced: Vec<f64>,
     /// The towers' vertical motion at the end of the step.
@@ -74,6 +98,9 @@ pub(super) struct Workspace {
     pub line_start: (Vec<f64>, Vec<f64>),
     /// The same at its end (m, m/s).
     pub line_end: (Vec<f64>, Vec<f64>),
+    /// The sine coefficients of the line's change at the start node and of its rate's, where
+    /// the towers' vertical inputs take new values there.
+    pub line_change: (Vec<f64>, Vec<f64>),
     /// The exact step's force of the line at the end, c P v' + s_n P v (N/m).
     pub line_force: Vec<f64>,
 }
@@ -103,11 +130,13 @@ impl Workspace {
             q: vec![0.0; n],
             qd: vec![0.0; n],
             qdd: vec![0.0; n],
+            start_qdd: vec![0.0; n],
             unbalanced: vec![0.0; n],
             support_end: SupportMotion::default(),
             support_moves: false,
             line_start: (vec![0.0; n], vec![0.0; n]),
             line_end: (vec![0.0; n], vec![0.0; n]),
+            line_change: (vec![0.0; n], vec![0.0; n]),
             line_force: vec![0.0; n],
         }
     }

@@ -61,9 +61,9 @@ def test_held_and_linear_inputs_agree_on_the_pulse_case(unpacked):
     a_linear, range_linear = _pulse_run(md, unzipped, held=False)
     print(f"a_v,max held {a_held:.5f} linear {a_linear:.5f}; gap range held {range_held:.6f} linear {range_linear:.6f}")
     assert a_held / a_linear - 1 == pytest.approx(0, abs=0.005)
-    # Issue 14 asks for 0.2 mm; the held input's half-step delay moves the range by about 0.3 mm
-    # (a regression bound, the Rust test says the same).
-    assert abs(range_held - range_linear) < 0.5e-3
+    # Issue 14 asks for 0.2 mm: 0.19 mm measured (0.29 mm while a held input's new value entered
+    # each internal step as a ramp, half a step late).
+    assert abs(range_held - range_linear) < 0.2e-3
 
 
 def test_held_inputs_with_the_first_order_hold_agree_with_linear_ones_on_the_pulse_case(unpacked):
