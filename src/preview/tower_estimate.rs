@@ -304,6 +304,9 @@ pub struct ChannelEstimate {
     /// The prediction at `time` before its sample: a sample given again at the same time (an
     /// interval repeated) replaces the last one instead of counting twice.
     prior: Prior,
+    /// The (rounded) step over which the last sample, zero, left the estimate as it was but
+    /// for its time: the next zero sample over the same step would leave it so again.
+    resting: Option<f64>,
 }
 
 /// The prediction of a channel at a sample's time, before the sample.
@@ -341,6 +344,11 @@ impl Innovations {
     const NONE: Innovations =
         Innovations { scale: 1.0, power: 0.0, lag_product: 0.0, last: 0.0, surprise: 0.0 };
 
+    /// The bits of every statistic.
+    fn bits(&self) -> [u64; 5] {
+        [self.scale, self.power, self.lag_product, self.last, self.surprise].map(f64::to_bits)
+    }
+
     /// After the innovation `innovation` of predicted variance `variance`, the recent means
     /// keeping `keeps` of what they were.
     fn after(self, innovation: f64, variance: f64, keeps: Keeps, learning: &IntensityLearning) -> Self {
@@ -376,7 +384,7 @@ impl ChannelEstimate {
         (covariance[0][0], covariance[2][2], covariance[3][3]) = (FIRST_VARIANCE, u, rate);
         let innovations = Innovations::NONE;
         let prior = Prior { mean: [0.0; 4], covariance, activity: 0.0, innovations, keeps: Keeps::ALL };
-        ChannelEstimate { time, mean: [0.0; 4], covariance, activity: 0.0, innovations, prior }
+        ChannelEstimate { time, mean: [0.0; 4], covariance, activity: 0.0, innovations, prior, resting: None }
     }
 
     /// Whether the estimate's mean is zero: its forecast is then zero at every time.
@@ -390,6 +398,7 @@ impl ChannelEstimate {
         let statistics = |i: &Innovations| [i.scale, i.power, i.lag_product, i.last, i.surprise];
         let Keeps { activity, correlation, surprise } = self.prior.keeps;
         self.time.is_finite()
+            && self.resting.is_none_or(f64::is_finite)
             && numbers(&self.mean, &self.covariance)
             && numbers(&self.prior.mean, &self.prior.covariance)
             && [self.activity, self.prior.activity, activity, correlation, surprise]
@@ -408,6 +417,15 @@ impl ChannelEstimate {
     /// time since the last sample under the intensity learnt so far, then the update; the
     /// activity weighs in the estimated velocity, the innovation in what is learnt.
     pub fn measure(&mut self, steps: &mut Discretisations, time: f64, value: f64) {
+        // A ground at rest sampled at rest: the estimate stays at its fixed point (a tower
+        // without vertical input, the ground before a record) and only its time moves on.
+        let step = rounded(time - self.time);
+        let zero = value.to_bits() == 0;
+        if zero && self.resting == Some(step) {
+            self.time = time;
+            return;
+        }
+        let was = (self.mean, self.activity, self.innovations);
         let before = self.covariance;
         let advanced = time > self.time;
         if advanced {
@@ -435,6 +453,15 @@ impl ChannelEstimate {
         let model = steps.model();
         let variance = covariance[0][0] + model.noise * model.noise;
         self.innovations = innovations.after(innovation, variance, keeps, &model.learning);
+        let unchanged = bits(&was.0) == bits(&self.mean)
+            && was.1.to_bits() == self.activity.to_bits()
+            && was.2.bits() == self.innovations.bits()
+            && before
+                .iter()
+                .flatten()
+                .zip(self.covariance.iter().flatten())
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+        self.resting = (advanced && zero && unchanged).then_some(step);
     }
 
     /// The r.m.s. of the ground's estimated velocity over the recent memory (m/s).
@@ -497,6 +524,11 @@ impl GroundEstimate {
     pub fn is_finite(&self) -> bool {
         self.horizontal.iter().chain(&self.vertical).all(ChannelEstimate::is_finite) && self.start.is_finite()
     }
+}
+
+/// The bits of a vector's entries.
+fn bits(v: &Vector) -> [u64; 4] {
+    v.map(f64::to_bits)
 }
 
 /// A recent mean that keeps `keep` of what it `was` and weighs in `now`.
@@ -580,6 +612,31 @@ mod tests {
         let learnt = filter_with(learning(), samples.iter().copied());
         assert_eq!(learnt.intensity_scale(), 1.0);
         assert_eq!(learnt.mean, filter(samples.into_iter()).mean);
+    }
+
+    /// Zero samples of a ground at rest reach the estimate's fixed point, where a sample only
+    /// moves its time: the estimate is the one every sample computed in full gives, to the bit,
+    /// and a sample that is not zero leaves the fixed point.
+    #[test]
+    fn a_ground_sampled_at_rest_rests_at_the_fixed_point() {
+        let rest = sampled(|t| if t > 10.0 { 1e-3 * libm::sin(5.0 * (t - 10.0)) } else { 0.0 }, 0.0, 2400);
+        let (mut estimate, mut steps) =
+            (ChannelEstimate::at_rest(&learning(), 0.0), Discretisations::new(learning()));
+        let mut rested = 0;
+        for &(t, value) in &rest {
+            let mut computed = estimate.clone();
+            computed.resting = None;
+            computed.measure(&mut Discretisations::new(learning()), t, value);
+            rested += usize::from(estimate.resting.is_some());
+            estimate.measure(&mut steps, t, value);
+            computed.resting = estimate.resting;
+            assert_eq!(computed, estimate, "t = {t}");
+        }
+        let at_rest = rest.iter().filter(|(t, _)| *t <= 10.0).count();
+        println!("samples at rest taken by the fixed point: {rested} of {at_rest}");
+        // Measured: 733 of the 2000 samples of the first 10 s (the covariance settles within
+        // rounding after 6.3 s).
+        assert!(rested > at_rest / 4 && estimate.resting.is_none(), "{rested}");
     }
 
     /// Noise on a ground at rest: the louder model chases it, its innovations alternate, and
