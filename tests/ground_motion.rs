@@ -207,6 +207,59 @@ fn the_response_to_held_inputs_converges_at_second_order_in_the_step() {
     }
 }
 
+/// The largest error at L/4 and L/2 against the closed form over 2 s, and the peak deflection
+/// (m), of the bridge without the train under a held step of the tower separation of `step`
+/// metres at t = 0, with internal steps of `internal` seconds: from then on it is linear and
+/// time-invariant, m q'' + c q' + (diag s_n(Delta T) + C b b^T) q = (2 kappa / pi) d b
+/// (eq. (36)), and its natural modes respond to the step in closed form.
+fn held_separation_step_error(step: f64, internal: f64) -> (f64, f64) {
+    let mut p = Parameters::mg1();
+    (p.train.entry_time, p.ground.right_from_lag, p.solver.time_step) = (100.0, false, internal);
+    let mut sim = Simulation::new(p).unwrap();
+    let beam = sim.beam().clone();
+    let (n, m, c) = (beam.modes(), beam.mass_per_length, beam.damping);
+    let tension = beam.support_tension(step);
+    let stiffness = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+        let diagonal = if i == j { beam.modal_stiffness(i, tension) } else { 0.0 };
+        diagonal + beam.cable_coupling() * beam.cable_vector[i] * beam.cable_vector[j]
+    });
+    let eigen = nalgebra::SymmetricEigen::new(stiffness / m);
+    let force = beam.cable_vector.iter().map(|b| beam.support_forcing() * step * b / m);
+    let modal_force = eigen.eigenvectors.transpose() * nalgebra::DVector::from_iterator(n, force);
+    let closed_form = |t: f64, x: f64| {
+        let natural = nalgebra::DVector::from_fn(n, |k, _| {
+            let omega = eigen.eigenvalues[k].sqrt();
+            let zeta = c / (2.0 * m * omega);
+            let damped = omega * (1.0 - zeta * zeta).sqrt();
+            let ringing = (damped * t).cos() + zeta * omega / damped * (damped * t).sin();
+            modal_force[k] / (omega * omega) * (1.0 - (-zeta * omega * t).exp() * ringing)
+        });
+        let q = &eigen.eigenvectors * natural;
+        q.iter().zip(&beam.wavenumbers).map(|(q, k)| q * (k * x).sin()).sum::<f64>()
+    };
+    let (h, span) = (0.005, beam.span);
+    let (mut worst, mut peak) = (0.0f64, 0.0f64);
+    for _ in 0..400 {
+        sim.advance(h, LinearInput::default(), LinearInput { value: step, rate: 0.0 }).unwrap();
+        for x in [0.25 * span, 0.5 * span] {
+            let exact = closed_form(sim.time(), x);
+            worst = worst.max((sim.deflection_at(x) - exact).abs());
+            peak = peak.max(exact.abs());
+        }
+    }
+    (worst, peak)
+}
+
+#[test]
+fn a_held_step_of_the_tower_separation_gives_the_closed_form_response() {
+    // Measured: 3.0e-5 m at 2.5 ms and 7.4e-6 m at 1.25 ms against a peak of 3.6e-2 m; 4.1e-4
+    // m at 2.5 ms while the step entered the first internal step as a ramp.
+    let (coarse, peak) = held_separation_step_error(0.01, 2.5e-3);
+    let (fine, _) = held_separation_step_error(0.01, 1.25e-3);
+    println!("held step of the separation: peak deflection {peak:.4e} m, errors {coarse:.3e} / {fine:.3e} m");
+    assert!(coarse < 1e-3 * peak && coarse / fine > 3.5, "{coarse:e} {fine:e} against {peak:e}");
+}
+
 #[test]
 fn the_inputs_rest_is_tracked_through_held_values_rates_and_reverts() {
     // With a lag the left tower's rest counts (the right one follows it); without, the shorter.
