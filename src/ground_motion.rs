@@ -15,6 +15,16 @@ use std::collections::VecDeque;
 
 /// A delayed time within this fraction of the lag (or a few ulps) of a piece boundary is at it.
 const BOUNDARY_TOLERANCE: f64 = 1e-9;
+
+/// Which piece a time at the boundary between two pieces reads, within rounding.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Boundary {
+    /// The earlier one's end: the value at a node where a communication interval ended.
+    EarlierPiece,
+    /// The later one's start: the value over the step from such a node.
+    LaterPiece,
+}
+
 /// One tower's input over the current interval: d(t) = value + rate (t - start).
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct LinearInput {
@@ -238,24 +248,12 @@ impl TowerMotion {
     /// the current piece starts after t (a communication point inside the step from t), which
     /// leaves the motion before it.
     pub fn motion_after(&self, t: f64) -> Option<((f64, f64), (f64, f64))> {
-        let after = |t: f64| t + self.boundary_rounding(t);
-        if self.start > after(t) {
+        if self.start > t + self.boundary_rounding(t) {
             return None;
         }
         let right = match self.lag {
             None => (self.right.at(t - self.start), self.right.rate),
-            Some(lag) => {
-                let delayed = t - lag;
-                let i = self.history.partition_point(|&(start, _)| start <= after(delayed));
-                match (after(delayed) >= self.start, i.checked_sub(1).map(|i| self.history[i])) {
-                    (true, _) => (self.left_at(delayed), self.left.rate),
-                    (false, Some((start, input))) => (input.at(delayed - start), input.rate),
-                    // Before the first piece: at rest at its first value.
-                    (false, None) => {
-                        (self.history.front().map_or(self.left.value, |(_, input)| input.value), 0.0)
-                    }
-                }
-            }
+            Some(lag) => self.left_history_motion(t - lag, Boundary::LaterPiece),
         };
         Some(((self.left_at(t), self.left.rate), right))
     }
@@ -276,16 +274,27 @@ impl TowerMotion {
     /// Without the tolerance the choice followed the last bit of the importer's time points,
     /// and with held inputs the two pieces differ by a whole input step.
     fn left_history(&self, t: f64) -> f64 {
-        self.left_history_motion(t).0
+        self.left_history_motion(t, Boundary::EarlierPiece).0
     }
 
-    /// Left displacement and rate at a past or current time, as [`Self::left_history`] (m, m/s).
-    fn left_history_motion(&self, t: f64) -> (f64, f64) {
-        let before = t - self.boundary_rounding(t);
-        if before > self.start || (self.history.is_empty() && t >= self.start) {
+    /// Left displacement and rate at a past or current time (m, m/s), from the piece that
+    /// covered it; a time at a boundary between two pieces, within rounding, reads the piece
+    /// `boundary` says.
+    fn left_history_motion(&self, t: f64, boundary: Boundary) -> (f64, f64) {
+        let rounding = self.boundary_rounding(t);
+        let current = match boundary {
+            Boundary::EarlierPiece => {
+                t - rounding > self.start || (self.history.is_empty() && t >= self.start)
+            }
+            Boundary::LaterPiece => t + rounding >= self.start,
+        };
+        if current {
             return (self.left_at(t), self.left.rate);
         }
-        let i = self.history.partition_point(|&(start, _)| start < before);
+        let i = match boundary {
+            Boundary::EarlierPiece => self.history.partition_point(|&(start, _)| start < t - rounding),
+            Boundary::LaterPiece => self.history.partition_point(|&(start, _)| start <= t + rounding),
+        };
         match i.checked_sub(1).map(|i| self.history[i]) {
             Some((start, input)) => (input.at(t - start), input.rate),
             // Before the first piece: at rest at its first value.
@@ -298,7 +307,7 @@ impl TowerMotion {
     pub fn motion_at(&self, t: f64) -> ((f64, f64), (f64, f64)) {
         let right = match self.lag {
             None => (self.right.at(t - self.start), self.right.rate),
-            Some(lag) => self.left_history_motion(t - lag),
+            Some(lag) => self.left_history_motion(t - lag, Boundary::EarlierPiece),
         };
         ((self.left_at(t), self.left.rate), right)
     }
